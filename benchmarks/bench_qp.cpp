@@ -2,12 +2,12 @@
 // weight spread, γ = 1e-6, data drifting ≈ 1 % per tick. One benchmark iteration = one tick:
 // the drift is untimed, the solve is timed (manual time); median and p99 per solve are reported
 // as counters next to Google Benchmark's mean.
-#include <benchmark/benchmark.h>
-
-#include <Eigen/Cholesky>
 #include <chrono>
 #include <ctime>
 #include <vector>
+
+#include <Eigen/Cholesky>
+#include <benchmark/benchmark.h>
 
 #include "mcid/optimization/active_set_solver.hpp"
 #include "mcid/optimization/controller_qp_sequence.hpp"
@@ -76,7 +76,9 @@ void BM_ActiveSetCold(benchmark::State& s) {
 void BM_IpoptWarm(benchmark::State& s) {
   solveSequence<mcid::IpoptSolver>(s, mcid::WarmStart::from_previous);
 }
-void BM_IpoptCold(benchmark::State& s) { solveSequence<mcid::IpoptSolver>(s, mcid::WarmStart::none); }
+void BM_IpoptCold(benchmark::State& s) {
+  solveSequence<mcid::IpoptSolver>(s, mcid::WarmStart::none);
+}
 
 /// The dense floor: one LLT of H.
 void BM_DenseFloorLlt(benchmark::State& state) {
@@ -136,11 +138,41 @@ void BM_FormQp(benchmark::State& state) {
 }  // namespace
 
 // Arguments: contacts (2 → n = 68, 4 → n = 100).
-BENCHMARK(BM_DenseFloorLlt)->Arg(2)->Arg(4)->Iterations(2000)->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActiveSetKnownActiveSet)->Arg(2)->Arg(4)->Iterations(2000)->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActiveSetWarm)->Arg(2)->Arg(4)->Iterations(2000)->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActiveSetCold)->Arg(2)->Arg(4)->Iterations(2000)->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_IpoptWarm)->Arg(2)->Arg(4)->Iterations(40)->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_IpoptCold)->Arg(2)->Arg(4)->Iterations(40)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DenseFloorLlt)
+    ->Arg(2)
+    ->Arg(4)
+    ->Iterations(2000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActiveSetKnownActiveSet)
+    ->Arg(2)
+    ->Arg(4)
+    ->Iterations(2000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActiveSetWarm)
+    ->Arg(2)
+    ->Arg(4)
+    ->Iterations(2000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActiveSetCold)
+    ->Arg(2)
+    ->Arg(4)
+    ->Iterations(2000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IpoptWarm)
+    ->Arg(2)
+    ->Arg(4)
+    ->Iterations(40)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IpoptCold)
+    ->Arg(2)
+    ->Arg(4)
+    ->Iterations(40)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FormQp)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

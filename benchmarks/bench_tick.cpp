@@ -1,9 +1,9 @@
 // The whole control tick on TALOS standing with 2 contacts (soles, bipedal preset) and 4
 // (soles and palms, multi-contact preset), in closed loop with the rigid-contact plant. One
 // benchmark iteration = one tick (plant step untimed); median and p99 as counters.
-#include <benchmark/benchmark.h>
-
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "mcid/bullet_sim/tick_benchmark.hpp"
 #include "mcid/config/controller_params_loader.hpp"
@@ -16,11 +16,13 @@ namespace {
 
 void BM_ControlTick(benchmark::State& state) {
   const int contacts = static_cast<int>(state.range(0));
-  const mcid::RobotConfig robot = mcid::config::loadRobotConfig(mcid::config::defaultRobotConfigPath());
+  const mcid::RobotConfig robot =
+      mcid::config::loadRobotConfig(mcid::config::defaultRobotConfigPath());
   const mcid::Model model = mcid::buildModelFromUrdf(robot.urdf_path);
   const mcid::ControllerParams params = mcid::config::loadControllerParams(
       mcid::config::controllerPresetPath(contacts == 2 ? "bipedal" : "multi_contact"));
-  mcid::TickBenchSetup s = mcid::makeTickBenchSetup(model, robot, params, contacts, 6.0);  // ≥ the 3200 ticks run
+  mcid::TickBenchSetup s =
+      mcid::makeTickBenchSetup(model, robot, params, contacts, 6.0);  // ≥ the 3200 ticks run
   for (int i = 0; i < 200; ++i) s.tick();
   std::vector<double> us;
   for (auto _ : state) {
@@ -32,7 +34,12 @@ void BM_ControlTick(benchmark::State& state) {
   state.counters["p99_us"] = mcid::percentile(us, 0.99);
 }
 
-BENCHMARK(BM_ControlTick)->Arg(2)->Arg(4)->UseManualTime()->Iterations(3000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlTick)
+    ->Arg(2)
+    ->Arg(4)
+    ->UseManualTime()
+    ->Iterations(3000)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

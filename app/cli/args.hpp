@@ -17,7 +17,7 @@ class UsageError : public std::runtime_error {
 };
 
 struct OptionSpec {
-  std::string name;        ///< without the leading "--"
+  std::string name;  ///< without the leading "--"
   bool takes_value = false;
   bool repeatable = false;
 };

@@ -1,10 +1,11 @@
 // mcid bench tick: the cost of the whole control tick on TALOS with 2 and 4 contacts.
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include <nlohmann/json.hpp>
+
 #include "mcid/bullet_sim/tick_benchmark.hpp"
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/paths.hpp"
@@ -20,7 +21,8 @@ const char* const kBenchUsage =
     "and constraints, QP, torque law) of the whole-body controller on the robot standing at its\n"
     "default posture, in closed loop with the rigid-contact plant: 2 contacts (soles, bipedal\n"
     "preset) and 4 contacts (soles and palms, multi-contact preset).\n"
-    "  --json        a list of {\"contacts\", \"variables\", \"median_us\", \"p99_us\", \"cpu_median_us\",\n"
+    "  --json        a list of {\"contacts\", \"variables\", \"median_us\", \"p99_us\", "
+    "\"cpu_median_us\",\n"
     "                \"cpu_p99_us\", \"stages\": {...}} (wall and thread CPU time)\n"
     "  --ticks N     timed ticks per row (default 3000, after 200 warm-up ticks)\n"
     "  --robot FILE  robot configuration (default: config/robots/talos.yaml)\n";
@@ -29,10 +31,12 @@ int runBench(int argc, char** argv, int first) {
   const Args args(argc, argv, first, {{"json"}, {"ticks", true}, {"robot", true}});
   if (args.positionals().empty() || args.positionals()[0] != "tick")
     throw UsageError("expected the subcommand 'tick'");
-  if (args.positionals().size() > 1) throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
+  if (args.positionals().size() > 1)
+    throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
   const long ticks = args.integer("ticks").value_or(3000);
   if (ticks <= 0) throw UsageError("--ticks must be > 0");
-  const RobotConfig robot = config::loadRobotConfig(args.value("robot").value_or(config::defaultRobotConfigPath()));
+  const RobotConfig robot =
+      config::loadRobotConfig(args.value("robot").value_or(config::defaultRobotConfigPath()));
   const Model model = buildModelFromUrdf(robot.urdf_path);
   nlohmann::json rows = nlohmann::json::array();
   if (!args.flag("json"))
@@ -42,7 +46,8 @@ int runBench(int argc, char** argv, int first) {
   for (int contacts : {2, 4}) {
     const ControllerParams params = config::loadControllerParams(
         config::controllerPresetPath(contacts == 2 ? "bipedal" : "multi_contact"));
-    const TickBenchRow r = runTickBenchmark(model, robot, params, contacts, static_cast<int>(ticks));
+    const TickBenchRow r =
+        runTickBenchmark(model, robot, params, contacts, static_cast<int>(ticks));
     if (args.flag("json")) {
       rows.push_back({{"contacts", r.contacts},
                       {"variables", r.variables},

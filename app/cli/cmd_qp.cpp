@@ -5,11 +5,12 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include <nlohmann/json.hpp>
+
 #include "mcid/model/errors.hpp"
 #include "mcid/optimization/dense_qp.hpp"
 #include "mcid/optimization/qp_benchmark.hpp"
@@ -25,7 +26,8 @@ const char* const kQpUsage =
     "  FILE.json: {\"H\": rows, \"g\": [...], \"A_eq\": rows, \"b_eq\": [...], \"A\": rows,\n"
     "              \"lb_A\": [...], \"ub_A\": [...], \"lb\": [...], \"ub\": [...]}\n"
     "  A missing key means no such rows (or no bounds); a null entry means unbounded.\n"
-    "  Prints {\"status\", \"x\", \"objective\", \"iterations\", \"solve_us\", \"kkt\", \"backend\"}.\n"
+    "  Prints {\"status\", \"x\", \"objective\", \"iterations\", \"solve_us\", \"kkt\", "
+    "\"backend\"}.\n"
     "  --solver   active-set (default: in-house, warm-startable), ipopt, or auto\n"
     "             (active-set, then Ipopt if it fails)\n"
     "  exit status: 0 solved, 1 not solved (e.g. infeasible), 2 bad input\n"
@@ -58,8 +60,13 @@ double number(const json& v, const std::string& where, bool null_is, double null
   return d;
 }
 
-Eigen::VectorXd vectorAt(const json& doc, const std::string& file, const char* key, bool nullable,
-                         double null_value, Eigen::Index default_size, double default_value) {
+Eigen::VectorXd vectorAt(const json& doc,
+                         const std::string& file,
+                         const char* key,
+                         bool nullable,
+                         double null_value,
+                         Eigen::Index default_size,
+                         double default_value) {
   if (!doc.contains(key)) return Eigen::VectorXd::Constant(default_size, default_value);
   const json& v = doc[key];
   const std::string where = file + ": " + key;
@@ -73,7 +80,9 @@ Eigen::VectorXd vectorAt(const json& doc, const std::string& file, const char* k
 }
 
 /// Rows of a matrix; a missing key gives 0 × cols.
-Eigen::MatrixXd matrixAt(const json& doc, const std::string& file, const char* key,
+Eigen::MatrixXd matrixAt(const json& doc,
+                         const std::string& file,
+                         const char* key,
                          Eigen::Index cols) {
   if (!doc.contains(key)) return Eigen::MatrixXd::Zero(0, cols);
   const json& v = doc[key];
@@ -136,9 +145,9 @@ json toJson(const Eigen::VectorXd& v) {
 
 int runSolve(const Args& args) {
   if (args.positionals().size() != 2)
-    throw UsageError(args.positionals().size() < 2 ? "missing FILE.json"
-                                                   : "unexpected argument '" +
-                                                         args.positionals()[2] + "'");
+    throw UsageError(args.positionals().size() < 2
+                         ? "missing FILE.json"
+                         : "unexpected argument '" + args.positionals()[2] + "'");
   if (args.flag("json") || args.value("ticks"))
     throw UsageError("--json and --ticks belong to 'mcid qp bench'");
   const std::string solver_name = args.value("solver").value_or("active-set");
@@ -155,9 +164,8 @@ int runSolve(const Args& args) {
   out["objective"] = r.objective;
   out["iterations"] = r.iterations;
   out["solve_us"] = r.solve_us;
-  out["kkt"] = {{"primal", r.kkt.primal},
-                {"dual", r.kkt.dual},
-                {"complementarity", r.kkt.complementarity}};
+  out["kkt"] = {
+      {"primal", r.kkt.primal}, {"dual", r.kkt.dual}, {"complementarity", r.kkt.complementarity}};
   out["backend"] = std::string(toString(r.backend));
   if (!r.solved()) out["message"] = std::string(r.messageView());
   std::cout << out.dump(2) << "\n";
@@ -177,8 +185,11 @@ int runBenchmark(const Args& args) {
   if (args.flag("json")) {
     json out = json::array();
     for (const auto& r : rows)
-      out.push_back({{"n", r.n}, {"solver", r.solver}, {"mode", r.mode},
-                     {"median_us", r.median_us}, {"p99_us", r.p99_us}});
+      out.push_back({{"n", r.n},
+                     {"solver", r.solver},
+                     {"mode", r.mode},
+                     {"median_us", r.median_us},
+                     {"p99_us", r.p99_us}});
     std::cout << out.dump(2) << "\n";
     return 0;
   }

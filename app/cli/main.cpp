@@ -5,6 +5,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+
 #include "mcid/model/errors.hpp"
 #include "mcid/model/version.hpp"
 
@@ -30,8 +31,8 @@ void printHelp(std::ostream& os) {
   os << "mcid " << mcid::version()
      << " — inverse-dynamics whole-body control without joint torque feedback\n\n"
      << "usage: mcid <command> [arguments]   (mcid <command> --help for details)\n\ncommands:\n";
-  for (const auto& c : kCommands) os << "  " << c.name << std::string(10 - std::strlen(c.name), ' ')
-                                     << c.summary << "\n";
+  for (const auto& c : kCommands)
+    os << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << "\n";
 }
 
 }  // namespace

@@ -92,10 +92,10 @@ std::vector<std::pair<int, int>> BulletRobot::validate(
       MCID_THROW_UNLESS(s.kind != CollisionShape::Kind::Mesh, ModelError, "plant: link '", s.link,
                         "': mesh collisions are not supported (use boxes, cylinders or spheres)");
     if (&body != &model.body(0))
-      MCID_THROW_UNLESS(body.joint.type == JointType::Revolute ||
-                            body.joint.type == JointType::Prismatic,
-                        ModelError, "plant: joint '", body.joint.name,
-                        "': only revolute and prismatic joints are supported");
+      MCID_THROW_UNLESS(
+          body.joint.type == JointType::Revolute || body.joint.type == JointType::Prismatic,
+          ModelError, "plant: joint '", body.joint.name,
+          "': only revolute and prismatic joints are supported");
   }
   for (const auto& [name, params] : config.friction_overrides) {
     try {

@@ -10,7 +10,8 @@
 
 namespace mcid {
 
-RigidContactPlant::RigidContactPlant(const Model& model, const RobotConfig& robot,
+RigidContactPlant::RigidContactPlant(const Model& model,
+                                     const RobotConfig& robot,
                                      const Eigen::VectorXd& q0,
                                      const std::vector<std::string>& welded)
     : model_(model), robot_(robot), q_(q0), v_(Eigen::VectorXd::Zero(model.nv())) {
@@ -35,7 +36,8 @@ RigidContactPlant::RigidContactPlant(const Model& model, const RobotConfig& robo
 
 RigidContactPlant::~RigidContactPlant() = default;
 
-void RigidContactPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dt,
+void RigidContactPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau,
+                             double dt,
                              const Eigen::Vector3d& base_force) {
   MCID_CHECK_SIZE("rigid contact plant: joint torques", tau.size(), model_.jointCount());
   const int nv = model_.nv(), nj = model_.jointCount();
@@ -70,7 +72,8 @@ void RigidContactPlant::measure(RobotMeasurements& m) {
   m.joint_velocity = v_.tail(nj);
   for (auto& w : m.wrenches) w = WrenchMeasurement{};
   for (std::size_t c = 0; c < welded_surfaces_.size(); ++c) {
-    const std::string& surface = robot_.surfaces[static_cast<std::size_t>(welded_surfaces_[c])].name;
+    const std::string& surface =
+        robot_.surfaces[static_cast<std::size_t>(welded_surfaces_[c])].name;
     for (std::size_t f = 0; f < robot_.force_sensors.size() && f < m.wrenches.size(); ++f) {
       if (robot_.force_sensors[f].surface != surface) continue;
       const Transform X_S = framePose(model_, *data_, sensor_frames_[f]);

@@ -35,8 +35,10 @@ double TickBenchSetup::tick() {
   return std::chrono::duration<double, std::micro>(t1 - t0).count();
 }
 
-TickBenchSetup makeTickBenchSetup(const Model& model, const RobotConfig& robot,
-                                  const ControllerParams& params, int contact_count,
+TickBenchSetup makeTickBenchSetup(const Model& model,
+                                  const RobotConfig& robot,
+                                  const ControllerParams& params,
+                                  int contact_count,
                                   double duration) {
   MCID_THROW_UNLESS(contact_count == 2 || contact_count == 4, InputError,
                     "tick benchmark: contact count must be 2 or 4, got ", contact_count);
@@ -54,14 +56,17 @@ TickBenchSetup makeTickBenchSetup(const Model& model, const RobotConfig& robot,
       const FrameIndex f = model.frameIndex(robot.surfaces[robot.surfaceIndex(sole)].frame);
       targets.push_back({f, framePose(model, data, f)});
     }
-    const Eigen::Matrix3d plate = Eigen::AngleAxisd(-M_PI / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Matrix3d plate =
+        Eigen::AngleAxisd(-M_PI / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
     for (const auto& [palm, y] : {std::pair{"left_palm", 0.25}, std::pair{"right_palm", -0.25}}) {
       const FrameIndex f = model.frameIndex(robot.surfaces[robot.surfaceIndex(palm)].frame);
       targets.push_back({f, Transform{plate, Eigen::Vector3d(0.45, y, 1.25)}});
     }
     const StancePostureResult posture = solveStancePosture(model, q0, targets);
-    MCID_THROW_UNLESS(posture.converged, InputError, "tick benchmark: the 4-contact stance is out of "
-                      "reach (pose error ", posture.max_error, ")");
+    MCID_THROW_UNLESS(posture.converged, InputError,
+                      "tick benchmark: the 4-contact stance is out of "
+                      "reach (pose error ",
+                      posture.max_error, ")");
     q0 = posture.q;
     ratios = {{0.5, 0.5, 0.4}, {0.5, 0.5, 0.4}, {0.0, 0.0, 0.1}, {0.0, 0.0, 0.1}};
   }
@@ -72,20 +77,25 @@ TickBenchSetup makeTickBenchSetup(const Model& model, const RobotConfig& robot,
   s.controller = std::make_unique<WholeBodyController>(model, robot, std::move(plan),
                                                        std::move(centroidal), params);
   s.plant = std::make_unique<RigidContactPlant>(model, robot, q0, surfaces);
-  s.measurements = RobotMeasurements(model.jointCount(), static_cast<int>(robot.force_sensors.size()));
+  s.measurements =
+      RobotMeasurements(model.jointCount(), static_cast<int>(robot.force_sensors.size()));
   s.torques = Eigen::VectorXd::Zero(model.jointCount());
   s.plant->measure(s.measurements);
   s.controller->start(s.measurements);
   return s;
 }
 
-TickBenchRow runTickBenchmark(const Model& model, const RobotConfig& robot,
-                              const ControllerParams& params, int contact_count, int ticks) {
+TickBenchRow runTickBenchmark(const Model& model,
+                              const RobotConfig& robot,
+                              const ControllerParams& params,
+                              int contact_count,
+                              int ticks) {
   MCID_THROW_UNLESS(ticks > 0, InputError, "tick benchmark: ticks must be > 0, got ", ticks);
   TickBenchSetup s = makeTickBenchSetup(model, robot, params, contact_count, ticks * 1e-3 + 2.0);
   for (int i = 0; i < 200; ++i) s.tick();  // warm-up: caches, warm start
   std::vector<double> total, cpu, est, model_us, tasks, qp, torque;
-  for (auto* v : {&total, &cpu, &est, &model_us, &tasks, &qp, &torque}) v->reserve(static_cast<std::size_t>(ticks));
+  for (auto* v : {&total, &cpu, &est, &model_us, &tasks, &qp, &torque})
+    v->reserve(static_cast<std::size_t>(ticks));
   TickBenchRow row;
   row.contacts = contact_count;
   for (int i = 0; i < ticks; ++i) {

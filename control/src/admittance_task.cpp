@@ -4,10 +4,16 @@
 
 namespace mcid {
 
-AdmittanceTask::AdmittanceTask(const ContactSet& contacts, int contact, int nv,
+AdmittanceTask::AdmittanceTask(const ContactSet& contacts,
+                               int contact,
+                               int nv,
                                const AdmittanceTaskParams& params)
-    : Task("admittance_" + contacts.description(contact).name, TaskSpace::kAcceleration, 6, nv,
-           params.weight, params.mask),
+    : Task("admittance_" + contacts.description(contact).name,
+           TaskSpace::kAcceleration,
+           6,
+           nv,
+           params.weight,
+           params.mask),
       params_(params),
       contact_(contact) {}
 
@@ -34,7 +40,8 @@ void AdmittanceTask::update(const ContactSet& contacts, double dt) {
     for (int k = 0; k < contacts.size(); ++k) {
       const ContactState& sk = contacts.state(k);
       if (sk.enabled)
-        total_error += sk.activation * (sk.wrench_reference.head<3>() - sk.wrench_measured.head<3>());
+        total_error +=
+            sk.activation * (sk.wrench_reference.head<3>() - sk.wrench_measured.head<3>());
     }
     force_error -= s.ratio.cwiseProduct(total_error);  // Φ_l (f_c,r − f_c)
   }
@@ -48,7 +55,8 @@ void AdmittanceTask::update(const ContactSet& contacts, double dt) {
   previous_error_ = error_;
   has_previous_ = true;
   acc_.head<3>() = -params_.force.kp * error_.head<3>() - params_.force.kd * error_rate_.head<3>();
-  acc_.tail<3>() = -params_.moment.kp * error_.tail<3>() - params_.moment.kd * error_rate_.tail<3>();
+  acc_.tail<3>() =
+      -params_.moment.kp * error_.tail<3>() - params_.moment.kd * error_rate_.tail<3>();
   A_ = s.J;  // eq. 46 with the link's (anchor's) Jacobian
   b_ = acc_ - s.Jdot_v;
 }

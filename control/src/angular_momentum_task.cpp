@@ -2,7 +2,8 @@
 
 namespace mcid {
 
-AngularMomentumTask::AngularMomentumTask(const Model& model, const AngularMomentumTaskParams& params)
+AngularMomentumTask::AngularMomentumTask(const Model& model,
+                                         const AngularMomentumTaskParams& params)
     : Task("angular_momentum", TaskSpace::kAcceleration, 3, model.nv(), params.weight, params.mask),
       params_(params) {}
 

@@ -20,7 +20,8 @@ AntiWindup::AntiWindup(const AntiWindupParams& params, int nv, BaseKind base)
                     actuated_offset_, ", got ", nv);
 }
 
-void AntiWindup::updateLimits(double mass, const Eigen::Matrix3d& inertia,
+void AntiWindup::updateLimits(double mass,
+                              const Eigen::Matrix3d& inertia,
                               const Eigen::Ref<const Eigen::VectorXd>& joint_torque_limits) {
   MCID_CHECK_SIZE("anti-windup: joint torque limits", joint_torque_limits.size(),
                   limits_.size() - actuated_offset_);

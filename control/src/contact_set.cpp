@@ -21,8 +21,8 @@ ContactSet::ContactSet(const Model& model, std::vector<ContactDescription> conta
   for (const auto& d : descriptions_) {
     MCID_THROW_UNLESS(d.vertices.size() >= 3, InputError, "contact '", d.name,
                       "': a polygon needs at least 3 vertices, got ", d.vertices.size());
-    MCID_THROW_UNLESS(d.frame >= 0 && d.frame < model.frameCount(), InputError, "contact '",
-                      d.name, "': frame index out of range");
+    MCID_THROW_UNLESS(d.frame >= 0 && d.frame < model.frameCount(), InputError, "contact '", d.name,
+                      "': frame index out of range");
     offsets_.push_back(total_generators_);
     total_generators_ += 4 * static_cast<int>(d.vertices.size());
     ContactSurface surface;
@@ -59,7 +59,8 @@ void ContactSet::updateKinematics(const Model& /*model*/, const Data& data) {
     ContactState& s = states_[c];
     const FrameKinematics& fk = data.frames[frame_slots_[c]];
     s.surface_pose = fk.pose;
-    const Eigen::Vector3d r = fk.pose.rotation * Eigen::Vector3d(s.local_cop.x(), s.local_cop.y(), 0.0);
+    const Eigen::Vector3d r =
+        fk.pose.rotation * Eigen::Vector3d(s.local_cop.x(), s.local_cop.y(), 0.0);
     s.anchor = fk.pose.translation + r;
     // Anchor point rigidly attached to the frame: v_a = v_F + ω × r, J_a = J_v − [r]× J_ω.
     s.J = fk.J;
@@ -77,8 +78,10 @@ void ContactSet::updateKinematics(const Model& /*model*/, const Data& data) {
   }
 }
 
-void ContactSet::updateMeasuredWrenches(const Model& model, const Data& data,
-                                        const RobotMeasurements& m, double threshold) {
+void ContactSet::updateMeasuredWrenches(const Model& model,
+                                        const Data& data,
+                                        const RobotMeasurements& m,
+                                        double threshold) {
   for (int c = 0; c < size(); ++c) {
     const ContactDescription& d = descriptions_[c];
     ContactState& s = states_[c];
@@ -108,7 +111,8 @@ Vector6d ContactSet::totalMeasuredWrench() const {
   // Every sensed contact, registered or not: a foot that touches down before it is registered
   // must not make the measured ZMP jump when it is.
   Vector6d total = Vector6d::Zero();
-  for (const auto& s : states_) total += shiftWrench(s.wrench_measured, s.anchor, Eigen::Vector3d::Zero());
+  for (const auto& s : states_)
+    total += shiftWrench(s.wrench_measured, s.anchor, Eigen::Vector3d::Zero());
   return total;
 }
 

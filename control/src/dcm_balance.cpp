@@ -8,8 +8,8 @@
 namespace mcid {
 
 DcmGains dcmGains(double omega, double gp, const Eigen::Vector3d& poles) {
-  MCID_THROW_UNLESS(omega > 0.0 && gp > 0.0, InputError, "dcmGains: omega and g_p must be > 0, got ",
-                    omega, " and ", gp);
+  MCID_THROW_UNLESS(omega > 0.0 && gp > 0.0, InputError,
+                    "dcmGains: omega and g_p must be > 0, got ", omega, " and ", gp);
   const double a = poles[0], b = poles[1], c = poles[2];
   const double wg = omega * gp;
   // Eq. 33. With e = ξ_d − ξ the gains are negative: the ZMP moves ahead of a DCM that runs away.

@@ -8,7 +8,8 @@
 
 namespace mcid {
 
-FloatingBaseEstimator::FloatingBaseEstimator(const Model& model, FrameIndex imu_frame,
+FloatingBaseEstimator::FloatingBaseEstimator(const Model& model,
+                                             FrameIndex imu_frame,
                                              const FloatingBaseEstimatorParams& params)
     : model_(model),
       imu_frame_(imu_frame),
@@ -38,7 +39,8 @@ void FloatingBaseEstimator::relativeKinematics(const RobotMeasurements& m) {
 
 void FloatingBaseEstimator::estimateTranslation(const std::vector<EstimatorContact>& contacts) {
   // Eq. 13 and its time derivative, per axis weighted by σ_l (normalised where Σσ ≠ 1).
-  Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero(), weight = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero(),
+                  weight = Eigen::Vector3d::Zero();
   const Eigen::Vector3d w_world = R_ * omega_base_;
   for (const auto& c : contacts) {
     if (c.ratio.maxCoeff() <= params_.min_ratio) continue;
@@ -60,7 +62,8 @@ void FloatingBaseEstimator::estimateTranslation(const std::vector<EstimatorConta
 }
 
 void FloatingBaseEstimator::reset(const RobotMeasurements& m,
-                                  const std::vector<EstimatorContact>& contacts, double yaw) {
+                                  const std::vector<EstimatorContact>& contacts,
+                                  double yaw) {
   relativeKinematics(m);
   // At rest the accelerometer reads the vertical (specific force +g e_z).
   tilt_.reset(m.imu.linear_acceleration);
@@ -73,7 +76,8 @@ void FloatingBaseEstimator::reset(const RobotMeasurements& m,
 }
 
 void FloatingBaseEstimator::update(const RobotMeasurements& m,
-                                   const std::vector<EstimatorContact>& contacts, double yaw,
+                                   const std::vector<EstimatorContact>& contacts,
+                                   double yaw,
                                    double dt) {
   relativeKinematics(m);
   // Kinematic velocity of the IMU (base frame) from the weight-bearing contacts, σ_z-weighted:

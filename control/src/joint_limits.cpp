@@ -17,7 +17,8 @@ JointLimits::JointLimits(const Model& model, const JointLimitParams& params)
 
 void JointLimits::compute(const Eigen::Ref<const Eigen::VectorXd>& q,
                           const Eigen::Ref<const Eigen::VectorXd>& qd,
-                          Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const {
+                          Eigen::Ref<Eigen::VectorXd> lower,
+                          Eigen::Ref<Eigen::VectorXd> upper) const {
   const double Tp = params_.position_horizon, Tv = params_.velocity_horizon;
   for (Eigen::Index i = 0; i < q.size(); ++i) {
     double lo = -std::numeric_limits<double>::infinity();

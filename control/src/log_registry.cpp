@@ -10,7 +10,9 @@ void LogRegistry::addScalar(const std::string& name, const double* value) {
   sources_.push_back(value);
 }
 
-void LogRegistry::addVector(const std::string& name, const double* data, int size,
+void LogRegistry::addVector(const std::string& name,
+                            const double* data,
+                            int size,
                             const std::vector<std::string>& labels) {
   MCID_THROW_UNLESS(labels.empty() || static_cast<int>(labels.size()) == size, InputError,
                     "LogRegistry: signal '", name, "': expected ", size, " labels, got ",

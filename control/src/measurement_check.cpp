@@ -8,21 +8,31 @@ namespace mcid {
 
 const char* measurementFaultName(MeasurementFault fault) {
   switch (fault) {
-    case MeasurementFault::kNone: return "none";
-    case MeasurementFault::kWrongSize: return "wrong_size";
-    case MeasurementFault::kNonFinite: return "non_finite";
-    case MeasurementFault::kJointPositionOutOfRange: return "joint_position_out_of_range";
-    case MeasurementFault::kJointVelocityOutOfRange: return "joint_velocity_out_of_range";
-    case MeasurementFault::kWrenchOutOfRange: return "wrench_out_of_range";
-    case MeasurementFault::kImuInvalid: return "imu_invalid";
-    case MeasurementFault::kStale: return "stale";
+    case MeasurementFault::kNone:
+      return "none";
+    case MeasurementFault::kWrongSize:
+      return "wrong_size";
+    case MeasurementFault::kNonFinite:
+      return "non_finite";
+    case MeasurementFault::kJointPositionOutOfRange:
+      return "joint_position_out_of_range";
+    case MeasurementFault::kJointVelocityOutOfRange:
+      return "joint_velocity_out_of_range";
+    case MeasurementFault::kWrenchOutOfRange:
+      return "wrench_out_of_range";
+    case MeasurementFault::kImuInvalid:
+      return "imu_invalid";
+    case MeasurementFault::kStale:
+      return "stale";
   }
   return "unknown";
 }
 
 MeasurementCheck::MeasurementCheck(const MeasurementCheckParams& params,
-                                   const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
-                                   const Eigen::VectorXd& velocity_limit, int force_sensor_count)
+                                   const Eigen::VectorXd& lower,
+                                   const Eigen::VectorXd& upper,
+                                   const Eigen::VectorXd& velocity_limit,
+                                   int force_sensor_count)
     : params_(params),
       lower_(lower),
       upper_(upper),

@@ -7,8 +7,10 @@
 
 namespace mcid {
 
-PlanFollower::PlanFollower(ContactPlan plan, CentroidalReference centroidal,
-                           const ContactSet& contacts, double ramp_time,
+PlanFollower::PlanFollower(ContactPlan plan,
+                           CentroidalReference centroidal,
+                           const ContactSet& contacts,
+                           double ramp_time,
                            const PlanClockSettings& clock)
     : plan_(std::move(plan)),
       centroidal_(std::move(centroidal)),
@@ -81,8 +83,8 @@ void PlanFollower::sample() {
       ref.target.pose.rotation = contact.R_WS;
       // Ramp in after a touchdown at the phase start, out before a release at the phase end.
       const bool touched_down_here = k > 0 && plan_.phases[k - 1].find(pc) < 0;
-      const bool released_after = k + 1 < static_cast<int>(plan_.phases.size()) &&
-                                  plan_.phases[k + 1].find(pc) < 0;
+      const bool released_after =
+          k + 1 < static_cast<int>(plan_.phases.size()) && plan_.phases[k + 1].find(pc) < 0;
       double a = 1.0;
       if (touched_down_here) a = std::min(a, (t - t0) / ramp_time_);
       if (released_after) a = std::min(a, (t1 - t) / ramp_time_);
@@ -107,7 +109,8 @@ void PlanFollower::sample() {
       ref.target.pose.rotation = st.rotation;
       // Plan-time derivatives scaled to wall time by the clock rate.
       ref.target.velocity << rate * st.velocity, rate * st.angular_velocity;
-      ref.target.acceleration << rate * rate * st.acceleration, rate * rate * st.angular_acceleration;
+      ref.target.acceleration << rate * rate * st.acceleration,
+          rate * rate * st.angular_acceleration;
       break;
     }
   }

@@ -28,7 +28,11 @@ Eigen::VectorXd postureMask(const Model& model, const PostureTaskParams& params)
 }  // namespace
 
 PostureTask::PostureTask(const Model& model, const PostureTaskParams& params)
-    : Task("posture", TaskSpace::kAcceleration, model.jointCount(), model.nv(), params.weight,
+    : Task("posture",
+           TaskSpace::kAcceleration,
+           model.jointCount(),
+           model.nv(),
+           params.weight,
            postureMask(model, params)),
       params_(params),
       offset_(model.nv() - model.jointCount()),

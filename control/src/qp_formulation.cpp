@@ -6,37 +6,55 @@ namespace mcid {
 
 namespace {
 
-QpPattern buildPattern(int nv, int nrho, int nj, const std::vector<const Task*>& tasks,
-                       int collision_rows, std::vector<Eigen::Index>& task_ids,
-                       Eigen::Index& release, Eigen::Index& eq, Eigen::Index& torque,
+QpPattern buildPattern(int nv,
+                       int nrho,
+                       int nj,
+                       const std::vector<const Task*>& tasks,
+                       int collision_rows,
+                       std::vector<Eigen::Index>& task_ids,
+                       Eigen::Index& release,
+                       Eigen::Index& eq,
+                       Eigen::Index& torque,
                        Eigen::Index& collision) {
   QpPattern p(nv + nrho);
-  const auto acc = QpPattern::range(0, nv), gen = QpPattern::range(nv, nrho), all = QpPattern::range(0, nv + nrho);
+  const auto acc = QpPattern::range(0, nv), gen = QpPattern::range(nv, nrho),
+             all = QpPattern::range(0, nv + nrho);
   for (const Task* t : tasks) {
     MCID_THROW_UNLESS(t->cols() == (t->space() == TaskSpace::kAcceleration ? nv : nrho), InputError,
-                      "QP formulation: task '", t->name(), "' has ", t->cols(), " columns, expected ",
-                      t->space() == TaskSpace::kAcceleration ? nv : nrho);
-    task_ids.push_back(p.addTask(t->name(), t->rows(), t->space() == TaskSpace::kAcceleration ? acc : gen));
+                      "QP formulation: task '", t->name(), "' has ", t->cols(),
+                      " columns, expected ", t->space() == TaskSpace::kAcceleration ? nv : nrho);
+    task_ids.push_back(
+        p.addTask(t->name(), t->rows(), t->space() == TaskSpace::kAcceleration ? acc : gen));
   }
   release = p.addTask("contact_release", nrho, gen);
-  eq = p.addEqualities("underactuation", 6, all);               // eq. 26
-  torque = p.addInequalities("torque_limits", nj, all);         // eq. 21
+  eq = p.addEqualities("underactuation", 6, all);        // eq. 26
+  torque = p.addInequalities("torque_limits", nj, all);  // eq. 21
   if (collision_rows > 0) collision = p.addInequalities("self_collision", collision_rows, acc);
   return p;
 }
 
 }  // namespace
 
-QpFormulation::QpFormulation(const Model& model, const ContactSet& contacts,
-                             std::vector<const Task*> tasks, int self_collision_rows,
+QpFormulation::QpFormulation(const Model& model,
+                             const ContactSet& contacts,
+                             std::vector<const Task*> tasks,
+                             int self_collision_rows,
                              const QpFormulationParams& params)
     : nv_(model.nv()),
       nrho_(contacts.totalGenerators()),
       nj_(model.jointCount()),
       tasks_(std::move(tasks)),
       params_(params),
-      problem_(buildPattern(nv_, nrho_, nj_, tasks_, self_collision_rows, task_ids_, release_task_,
-                            eq_id_, torque_id_, collision_id_)),
+      problem_(buildPattern(nv_,
+                            nrho_,
+                            nj_,
+                            tasks_,
+                            self_collision_rows,
+                            task_ids_,
+                            release_task_,
+                            eq_id_,
+                            torque_id_,
+                            collision_id_)),
       qp_(problem_.makeDenseQp()),
       solver_(makeQpSolver(params.solver)),
       D_(Eigen::MatrixXd::Zero(nv_, nrho_)),
@@ -66,7 +84,8 @@ void QpFormulation::writeTasks() {
   }
 }
 
-void QpFormulation::writeDynamics(const Data& data, const ContactSet& contacts,
+void QpFormulation::writeDynamics(const Data& data,
+                                  const ContactSet& contacts,
                                   const Eigen::Ref<const Eigen::VectorXd>& u_c,
                                   const Eigen::Ref<const Eigen::VectorXd>& tau_lo,
                                   const Eigen::Ref<const Eigen::VectorXd>& tau_hi) {

@@ -19,7 +19,8 @@ void SafeCommand::recordGood(const Eigen::Ref<const Eigen::VectorXd>& torques) {
   last_good_ = torques;
 }
 
-void SafeCommand::compute(const Eigen::Ref<const Eigen::VectorXd>& qd, double dt,
+void SafeCommand::compute(const Eigen::Ref<const Eigen::VectorXd>& qd,
+                          double dt,
                           Eigen::Ref<Eigen::VectorXd> torques) {
   if (!active_) {
     decaying_ = last_good_;

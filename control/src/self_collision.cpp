@@ -15,10 +15,17 @@ Capsule fitCapsule(const Model& model, BodyIndex body) {
   for (const CollisionShape& s : b.collisions) {
     Eigen::Vector3d half;
     switch (s.kind) {
-      case CollisionShape::Kind::Box: half = 0.5 * s.box_size; break;
-      case CollisionShape::Kind::Cylinder: half << s.radius, s.radius, 0.5 * s.length; break;
-      case CollisionShape::Kind::Sphere: half.setConstant(s.radius); break;
-      default: continue;
+      case CollisionShape::Kind::Box:
+        half = 0.5 * s.box_size;
+        break;
+      case CollisionShape::Kind::Cylinder:
+        half << s.radius, s.radius, 0.5 * s.length;
+        break;
+      case CollisionShape::Kind::Sphere:
+        half.setConstant(s.radius);
+        break;
+      default:
+        continue;
     }
     // Bounding box of the placed shape in the body frame.
     const Eigen::Vector3d extent = s.placement.rotation.cwiseAbs() * half;
@@ -39,9 +46,12 @@ Capsule fitCapsule(const Model& model, BodyIndex body) {
   return c;
 }
 
-double closestPointsOnSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                               const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
-                               Eigen::Vector3d& on_p, Eigen::Vector3d& on_q) {
+double closestPointsOnSegments(const Eigen::Vector3d& p0,
+                               const Eigen::Vector3d& p1,
+                               const Eigen::Vector3d& q0,
+                               const Eigen::Vector3d& q1,
+                               Eigen::Vector3d& on_p,
+                               Eigen::Vector3d& on_q) {
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   double s = 0.0, t = 0.0;
@@ -107,7 +117,8 @@ void SelfCollision::setFrameSlots(int first_slot) {
   for (auto& s : slots_b_) s += first_slot;
 }
 
-void SelfCollision::compute(const Data& data, Eigen::Ref<Eigen::MatrixXd> A,
+void SelfCollision::compute(const Data& data,
+                            Eigen::Ref<Eigen::MatrixXd> A,
                             Eigen::Ref<Eigen::VectorXd> lower) {
   const double di = params_.influence_distance, ds = params_.safety_distance;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
@@ -115,9 +126,8 @@ void SelfCollision::compute(const Data& data, Eigen::Ref<Eigen::MatrixXd> A,
     const FrameKinematics& fa = data.frames[slots_a_[k]];
     const FrameKinematics& fb = data.frames[slots_b_[k]];
     Eigen::Vector3d pa, pb;
-    const double centre_distance =
-        closestPointsOnSegments(fa.pose.apply(ca.a), fa.pose.apply(ca.b), fb.pose.apply(cb.a),
-                                fb.pose.apply(cb.b), pa, pb);
+    const double centre_distance = closestPointsOnSegments(
+        fa.pose.apply(ca.a), fa.pose.apply(ca.b), fb.pose.apply(cb.a), fb.pose.apply(cb.b), pa, pb);
     const double d = centre_distance - ca.radius - cb.radius;
     distances_[static_cast<Eigen::Index>(k)] = d;
     const auto row = static_cast<Eigen::Index>(k);
@@ -137,8 +147,10 @@ void SelfCollision::compute(const Data& data, Eigen::Ref<Eigen::MatrixXd> A,
       A(row, j) = n.dot(va - vb);
     }
     ddot = n.dot((fa.velocity.head<3>() + wa.cross(ra)) - (fb.velocity.head<3>() + wb.cross(rb)));
-    const Eigen::Vector3d acc_a = fa.Jdot_v.head<3>() + fa.Jdot_v.tail<3>().cross(ra) + wa.cross(wa.cross(ra));
-    const Eigen::Vector3d acc_b = fb.Jdot_v.head<3>() + fb.Jdot_v.tail<3>().cross(rb) + wb.cross(wb.cross(rb));
+    const Eigen::Vector3d acc_a =
+        fa.Jdot_v.head<3>() + fa.Jdot_v.tail<3>().cross(ra) + wa.cross(wa.cross(ra));
+    const Eigen::Vector3d acc_b =
+        fb.Jdot_v.head<3>() + fb.Jdot_v.tail<3>().cross(rb) + wb.cross(wb.cross(rb));
     bias = n.dot(acc_a - acc_b);
     const double damper = -params_.damping * (d - ds) / (di - ds);
     lower[row] = (damper - ddot) / params_.horizon - bias;

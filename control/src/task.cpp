@@ -4,7 +4,11 @@
 
 namespace mcid {
 
-Task::Task(std::string name, TaskSpace space, int rows, int cols, double weight,
+Task::Task(std::string name,
+           TaskSpace space,
+           int rows,
+           int cols,
+           double weight,
            const Eigen::VectorXd& mask)
     : A_(Eigen::MatrixXd::Zero(rows, cols)),
       b_(Eigen::VectorXd::Zero(rows)),

@@ -1,7 +1,8 @@
 #include "mcid/control/tilt_observer.hpp"
 
-#include <Eigen/Geometry>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "mcid/model/errors.hpp"
 
@@ -17,9 +18,9 @@ Eigen::Vector3d rotate(const Eigen::Vector3d& theta, const Eigen::Vector3d& v) {
 }  // namespace
 
 TiltObserver::TiltObserver(const TiltObserverParams& params) : params_(params) {
-  MCID_THROW_UNLESS(params.alpha1 > 0.0 && params.alpha2 > 0.0 && params.gamma > 0.0 &&
-                        params.gravity > 0.0,
-                    InputError, "tilt observer: gains and gravity must be > 0");
+  MCID_THROW_UNLESS(
+      params.alpha1 > 0.0 && params.alpha2 > 0.0 && params.gamma > 0.0 && params.gravity > 0.0,
+      InputError, "tilt observer: gains and gravity must be > 0");
 }
 
 void TiltObserver::reset(const Eigen::Vector3d& tilt, const Eigen::Vector3d& velocity) {
@@ -31,8 +32,10 @@ void TiltObserver::reset(const Eigen::Vector3d& tilt, const Eigen::Vector3d& vel
   x1_ = velocity;
 }
 
-void TiltObserver::update(const Eigen::Vector3d& w, const Eigen::Vector3d& a_m,
-                          const Eigen::Vector3d& x1_kin, double dt) {
+void TiltObserver::update(const Eigen::Vector3d& w,
+                          const Eigen::Vector3d& a_m,
+                          const Eigen::Vector3d& x1_kin,
+                          double dt) {
   const double g = params_.gravity;
   const Eigen::Vector3d e = x1_kin - x1_;
   // Linear stage, explicit Euler on the correction, exact rotation for the −ω× terms.

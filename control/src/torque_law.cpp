@@ -52,12 +52,12 @@ void TorqueLaw::computeIntegralTerm(const Eigen::Ref<const Eigen::MatrixXd>& M,
 void TorqueLaw::computeTorques(const Eigen::Ref<const Eigen::MatrixXd>& M,
                                const Eigen::Ref<const Eigen::VectorXd>& h,
                                const Eigen::Ref<const Eigen::VectorXd>& d_rho,
-                               const Eigen::Ref<const Eigen::VectorXd>& alpha_dot_r, double dt,
+                               const Eigen::Ref<const Eigen::VectorXd>& alpha_dot_r,
+                               double dt,
                                Eigen::Ref<Eigen::VectorXd> joint_torques) {
   u_.noalias() = M * alpha_dot_r;  // eq. 22
   u_ += h - d_rho + integral_term_;
-  MCID_CHECK_SIZE("torque law: joint torques", joint_torques.size(),
-                  u_.size() - actuated_offset_);
+  MCID_CHECK_SIZE("torque law: joint torques", joint_torques.size(), u_.size() - actuated_offset_);
   joint_torques = u_.tail(u_.size() - actuated_offset_);
   alpha_r_ += alpha_dot_r * dt;
 }

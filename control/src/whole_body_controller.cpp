@@ -1,8 +1,9 @@
 #include "mcid/control/whole_body_controller.hpp"
 
-#include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "mcid/control/admittance_task.hpp"
 #include "mcid/control/angular_momentum_task.hpp"
@@ -29,10 +30,14 @@ namespace mcid {
 
 const char* safetyReasonName(SafetyReason reason) {
   switch (reason) {
-    case SafetyReason::kNone: return "none";
-    case SafetyReason::kMeasurementRejected: return "measurement_rejected";
-    case SafetyReason::kQpFailed: return "qp_failed";
-    case SafetyReason::kNonFiniteTorque: return "non_finite_torque";
+    case SafetyReason::kNone:
+      return "none";
+    case SafetyReason::kMeasurementRejected:
+      return "measurement_rejected";
+    case SafetyReason::kQpFailed:
+      return "qp_failed";
+    case SafetyReason::kNonFiniteTorque:
+      return "non_finite_torque";
   }
   return "unknown";
 }
@@ -44,7 +49,8 @@ double microseconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
-std::vector<ContactDescription> describeContacts(const Model& model, const RobotConfig& robot,
+std::vector<ContactDescription> describeContacts(const Model& model,
+                                                 const RobotConfig& robot,
                                                  const ContactPlan& plan) {
   std::vector<ContactDescription> out;
   for (const PlanContact& pc : plan.contacts) {
@@ -80,7 +86,7 @@ struct WholeBodyController::Impl {
     int surface = -1;
     int contact = -1;  ///< index in the contact set, -1 if the plan does not use it
     bool hand = false;
-    int slot = -1;     ///< in data.frames
+    int slot = -1;  ///< in data.frames
     std::unique_ptr<FrameTask> pose;
     Transform hold_in_base;  ///< hands outside the plan keep their initial pose in the base frame
   };
@@ -131,15 +137,18 @@ struct WholeBodyController::Impl {
   // Logged signals (storage owned here, registered once).
   Eigen::Vector2d zmp_measured = Eigen::Vector2d::Zero(), zmp_qp = Eigen::Vector2d::Zero();
   Eigen::Vector3d com_desired = Eigen::Vector3d::Zero();
-  double log_plan_time = 0, log_phase = 0, log_qp_status = 0, log_qp_iterations = 0,
-         log_qp_us = 0, log_qp_backend = 0, log_safety = 0, log_fault = 0, log_antiwindup = 1,
+  double log_plan_time = 0, log_phase = 0, log_qp_status = 0, log_qp_iterations = 0, log_qp_us = 0,
+         log_qp_backend = 0, log_safety = 0, log_fault = 0, log_antiwindup = 1,
          log_integral_joint_norm = 0, log_integral_base_norm = 0, log_clock_rate = 1;
-  Eigen::MatrixXd log_ratios;  ///< 9 × contacts: desired, reference, measured σ (x, y, z each)
+  Eigen::MatrixXd log_ratios;   ///< 9 × contacts: desired, reference, measured σ (x, y, z each)
   Eigen::MatrixXd log_contact;  ///< 2 × contacts: enabled, activation
-  Eigen::MatrixXd log_wrench_ref, log_wrench_meas;  ///< 6 × contacts, world at the anchor
+  Eigen::MatrixXd log_wrench_ref, log_wrench_meas;     ///< 6 × contacts, world at the anchor
   Eigen::MatrixXd log_effector_des, log_effector_est;  ///< 3 × end effectors: surface positions
 
-  Impl(const Model& m, const RobotConfig& r, ContactPlan plan, CentroidalReference centroidal,
+  Impl(const Model& m,
+       const RobotConfig& r,
+       ContactPlan plan,
+       CentroidalReference centroidal,
        const ControllerParams& p);
   void trackFrames();
   void estimate(const RobotMeasurements& meas, double dt, bool reset);
@@ -149,13 +158,19 @@ struct WholeBodyController::Impl {
   void logSignals();
 };
 
-WholeBodyController::Impl::Impl(const Model& m, const RobotConfig& r, ContactPlan plan,
-                                CentroidalReference centroidal, const ControllerParams& p)
+WholeBodyController::Impl::Impl(const Model& m,
+                                const RobotConfig& r,
+                                ContactPlan plan,
+                                CentroidalReference centroidal,
+                                const ControllerParams& p)
     : model(m),
       robot(r),
       params(p),
       contacts(m, describeContacts(m, r, plan)),
-      follower(std::move(plan), std::move(centroidal), contacts, p.transitions.ramp_time,
+      follower(std::move(plan),
+               std::move(centroidal),
+               contacts,
+               p.transitions.ramp_time,
                PlanClockSettings{p.transitions.max_phase_shift, 0.1}),
       estimator(m, m.frameIndex(r.imu.frame), p.estimator),
       posture(m, p.posture),
@@ -170,8 +185,11 @@ WholeBodyController::Impl::Impl(const Model& m, const RobotConfig& r, ContactPla
       torque_law(p.torque_law, m.nv()),
       anti_windup(p.anti_windup, m.nv()),
       dcm(p.dcm),
-      check(p.measurement_check, m.lowerPositionLimits(), m.upperPositionLimits(),
-            m.velocityLimits(), static_cast<int>(r.force_sensors.size())),
+      check(p.measurement_check,
+            m.lowerPositionLimits(),
+            m.upperPositionLimits(),
+            m.velocityLimits(),
+            static_cast<int>(r.force_sensors.size())),
       safe(p.safe_command, m.effortLimits()) {
   const int nj = m.jointCount();
   tau_hi = p.torque_limit_fraction * m.effortLimits();
@@ -187,7 +205,8 @@ WholeBodyController::Impl::Impl(const Model& m, const RobotConfig& r, ContactPla
     const bool hand = isHand(r, contacts.description(c).name);
     const ContactLinkParams& link = hand ? p.hands : p.feet;
     cop_tasks.push_back(std::make_unique<LocalCopTask>(contacts, c, link.local_cop));
-    admittance_tasks.push_back(std::make_unique<AdmittanceTask>(contacts, c, m.nv(), link.admittance));
+    admittance_tasks.push_back(
+        std::make_unique<AdmittanceTask>(contacts, c, m.nv(), link.admittance));
     tasks.push_back(admittance_tasks.back().get());
   }
   tasks.push_back(&zmp_task);
@@ -195,18 +214,21 @@ WholeBodyController::Impl::Impl(const Model& m, const RobotConfig& r, ContactPla
   for (auto& t : cop_tasks) tasks.push_back(t.get());
   formulation = std::make_unique<QpFormulation>(m, contacts, tasks, self_collision.rows(), p.qp);
   estimator_contacts.resize(static_cast<std::size_t>(contacts.size()));
-  for (int c = 0; c < contacts.size(); ++c) estimator_contacts[c].frame = contacts.description(c).frame;
+  for (int c = 0; c < contacts.size(); ++c)
+    estimator_contacts[c].frame = contacts.description(c).frame;
   const ContactPlan& pl = follower.plan();
   for (std::size_t k = 0; k < pl.phases.size(); ++k) {
     // A hold phase: same contacts as the previous phase end, with the same ratios.
     bool holds = k > 0 && pl.phases[k].contacts.size() == pl.phases[k - 1].contacts.size();
     for (const PhaseContact& pc : pl.phases[k].contacts) {
       const int prev = k > 0 ? pl.phases[k - 1].find(pc.contact) : -1;
-      holds = holds && prev >= 0 && (pl.phases[k - 1].contacts[prev].ratio - pc.ratio).norm() < 1e-9;
+      holds =
+          holds && prev >= 0 && (pl.phases[k - 1].contacts[prev].ratio - pc.ratio).norm() < 1e-9;
     }
     phase_holds.push_back(holds || (k == 0));  // the first phase starts at its own ratios
   }
-  ratio_error_sum = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(pl.phases.size()), contacts.size());
+  ratio_error_sum =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(pl.phases.size()), contacts.size());
   ratio_error_count = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pl.phases.size()));
   log_ratios = Eigen::MatrixXd::Zero(9, contacts.size());
   log_contact = Eigen::MatrixXd::Zero(2, contacts.size());
@@ -218,7 +240,8 @@ WholeBodyController::Impl::Impl(const Model& m, const RobotConfig& r, ContactPla
 void WholeBodyController::Impl::trackFrames() {
   // data.frames: [base, chest, end effectors..., contact surfaces..., self-collision bodies...];
   // the base and chest tasks were built for slots 0 and 1.
-  std::vector<FrameIndex> frames{model.frameIndex(model.body(0).name), model.frameIndex(params.chest_frame)};
+  std::vector<FrameIndex> frames{model.frameIndex(model.body(0).name),
+                                 model.frameIndex(params.chest_frame)};
   for (std::size_t s = 0; s < robot.surfaces.size(); ++s) {
     EndEffector e;
     e.name = robot.surfaces[s].name;
@@ -279,7 +302,8 @@ void WholeBodyController::Impl::updateTasks(double dt) {
   posture.update(q.tail(nj), v.tail(nj));
 
   // Base: height following the CoM height plan, upright, desired yaw (mask 001111).
-  const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(ref.base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R_yaw =
+      Eigen::AngleAxisd(ref.base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   FrameTarget base_target;
   base_target.pose.translation = q.head<3>();
   base_target.pose.translation.z() = base_height0 + (cs.com.z() - com_height0);
@@ -324,7 +348,8 @@ void WholeBodyController::Impl::updateTasks(double dt) {
                         cs.com_acceleration.z());
   com_task.update(*data);
   angmom_task.update(*data);
-  zmp_task.update(contacts, Eigen::Vector3d(dcm.zmpReference().x(), dcm.zmpReference().y(), zmp_height));
+  zmp_task.update(contacts,
+                  Eigen::Vector3d(dcm.zmpReference().x(), dcm.zmpReference().y(), zmp_height));
   fdist_task.update(contacts);
   for (auto& t : cop_tasks) t->update(contacts);
   for (std::size_t c = 0; c < admittance_tasks.size(); ++c) {
@@ -365,8 +390,10 @@ void WholeBodyController::Impl::logSignals() {
     log_wrench_meas.col(c) = s.wrench_measured;
   }
   for (std::size_t e = 0; e < effectors.size(); ++e) {
-    log_effector_des.col(static_cast<Eigen::Index>(e)) = effectors[e].pose->target().pose.translation;
-    log_effector_est.col(static_cast<Eigen::Index>(e)) = data->frames[effectors[e].slot].pose.translation;
+    log_effector_des.col(static_cast<Eigen::Index>(e)) =
+        effectors[e].pose->target().pose.translation;
+    log_effector_est.col(static_cast<Eigen::Index>(e)) =
+        data->frames[effectors[e].slot].pose.translation;
   }
   zmpOfWrench(contacts.totalReferenceWrench(),
               0.5 * (ref.centroidal.virtual_height.x() + ref.centroidal.virtual_height.y()), 1.0,
@@ -387,8 +414,10 @@ void WholeBodyController::Impl::logSignals() {
   log_antiwindup = torque_law.antiWindupFactor();
 }
 
-WholeBodyController::WholeBodyController(const Model& model, const RobotConfig& robot,
-                                         ContactPlan plan, CentroidalReference centroidal,
+WholeBodyController::WholeBodyController(const Model& model,
+                                         const RobotConfig& robot,
+                                         ContactPlan plan,
+                                         CentroidalReference centroidal,
                                          const ControllerParams& params)
     : impl_(std::make_unique<Impl>(model, robot, std::move(plan), std::move(centroidal), params)) {}
 
@@ -410,7 +439,8 @@ void WholeBodyController::start(const RobotMeasurements& m) {
   s.com_height0 = c0.com.z();
   // Hands outside the plan hold their initial pose in the (yaw-aligned) base frame.
   const Eigen::Matrix3d R_yaw =
-      Eigen::AngleAxisd(s.follower.reference().base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(s.follower.reference().base_yaw, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
   const Transform X_WB{R_yaw, s.estimator.configuration().head<3>()};
   for (auto& e : s.effectors) e.hold_in_base = X_WB.inverse() * s.data->frames[e.slot].pose;
   if (s.params.posture_from_start) {

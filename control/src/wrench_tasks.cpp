@@ -23,8 +23,12 @@ void ZmpTask::update(const ContactSet& contacts, const Eigen::Vector3d& zmp_refe
 
 ForceDistributionTask::ForceDistributionTask(const ContactSet& contacts,
                                              const ForceDistributionTaskParams& params)
-    : Task("force_distribution", TaskSpace::kWrench, 3 * contacts.size(),
-           contacts.totalGenerators(), params.weight, Eigen::VectorXd::Ones(3 * contacts.size())) {}
+    : Task("force_distribution",
+           TaskSpace::kWrench,
+           3 * contacts.size(),
+           contacts.totalGenerators(),
+           params.weight,
+           Eigen::VectorXd::Ones(3 * contacts.size())) {}
 
 void ForceDistributionTask::update(const ContactSet& contacts) {
   // Row block l of (I − G_σ J_t) W_f: f_l − σ_l Σ_k f_k, so column block k is
@@ -44,10 +48,15 @@ void ForceDistributionTask::update(const ContactSet& contacts) {
   b_.setZero();
 }
 
-LocalCopTask::LocalCopTask(const ContactSet& contacts, int contact,
+LocalCopTask::LocalCopTask(const ContactSet& contacts,
+                           int contact,
                            const LocalCopTaskParams& params)
-    : Task("local_cop_" + contacts.description(contact).name, TaskSpace::kWrench, 3,
-           contacts.totalGenerators(), params.weight, Eigen::Vector3d::Ones()),
+    : Task("local_cop_" + contacts.description(contact).name,
+           TaskSpace::kWrench,
+           3,
+           contacts.totalGenerators(),
+           params.weight,
+           Eigen::Vector3d::Ones()),
       contact_(contact) {}
 
 void LocalCopTask::update(const ContactSet& contacts) {

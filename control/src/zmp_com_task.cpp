@@ -6,8 +6,11 @@ ZmpComTask::ZmpComTask(const Model& model, const ZmpComTaskParams& params)
     : Task("com", TaskSpace::kAcceleration, 3, model.nv(), params.weight, params.mask),
       params_(params) {}
 
-void ZmpComTask::setReference(const Eigen::Vector2d& omega, const Eigen::Vector2d& zmp_reference,
-                              double height, double height_velocity, double height_acceleration) {
+void ZmpComTask::setReference(const Eigen::Vector2d& omega,
+                              const Eigen::Vector2d& zmp_reference,
+                              double height,
+                              double height_velocity,
+                              double height_acceleration) {
   omega_ = omega;
   zmp_ref_ = zmp_reference;
   z_d_ = height;

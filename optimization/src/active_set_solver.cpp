@@ -9,11 +9,11 @@
 #include <cmath>
 #include <vector>
 
+#include "qp_input_check.hpp"
 #include <Eigen/Cholesky>
 
 #include "mcid/model/errors.hpp"
 #include "mcid/optimization/kkt.hpp"
-#include "qp_input_check.hpp"
 
 namespace mcid {
 
@@ -38,10 +38,10 @@ struct ActiveSetSolver::Workspace {
   std::vector<Index> position;   // variable → free position, −1 when fixed
   Eigen::MatrixXd L;             // H_ff, factorised in place (lower)
   Eigen::VectorXd gf, lbf, ubf;
-  Eigen::MatrixXd Aeq, Ain;      // rows restricted to the free columns
-  Eigen::VectorXd beq, lo, hi;   // right-hand sides shifted by the fixed variables
-  Eigen::VectorXd row_l1;        // Σ|a_ij| of each row (equalities then inequalities)
-  Eigen::VectorXd x_full;        // fixed values, then the solution
+  Eigen::MatrixXd Aeq, Ain;     // rows restricted to the free columns
+  Eigen::VectorXd beq, lo, hi;  // right-hand sides shifted by the fixed variables
+  Eigen::VectorXd row_l1;       // Σ|a_ij| of each row (equalities then inequalities)
+  Eigen::VectorXd x_full;       // fixed values, then the solution
 
   // Iterates.
   Eigen::VectorXd x0, x, Ax;
@@ -289,8 +289,10 @@ struct ActiveSetSolver::Workspace {
     for (Index i = 0; i < Me; ++i) {
       if (is_active[i]) continue;
       const double val = Aeq.row(i).head(nf).dot(x.head(nf));
-      if (val < beq[i]) consider(i, 1, beq[i] - val, beq[i]);
-      else if (val > beq[i]) consider(i, -1, val - beq[i], beq[i]);
+      if (val < beq[i])
+        consider(i, 1, beq[i] - val, beq[i]);
+      else if (val > beq[i])
+        consider(i, -1, val - beq[i], beq[i]);
     }
     if (Mi > 0) {
       auto ax = Ax.head(Mi);
@@ -298,15 +300,19 @@ struct ActiveSetSolver::Workspace {
       for (Index i = 0; i < Mi; ++i) {
         const Index c = Me + i;
         if (is_active[c]) continue;
-        if (ax[i] < lo[i]) consider(c, 1, lo[i] - ax[i], lo[i]);
-        else if (ax[i] > hi[i]) consider(c, -1, ax[i] - hi[i], hi[i]);
+        if (ax[i] < lo[i])
+          consider(c, 1, lo[i] - ax[i], lo[i]);
+        else if (ax[i] > hi[i])
+          consider(c, -1, ax[i] - hi[i], hi[i]);
       }
     }
     for (Index p = 0; p < nf; ++p) {
       const Index c = Me + Mi + p;
       if (is_active[c]) continue;
-      if (x[p] < lbf[p]) consider(c, 1, lbf[p] - x[p], lbf[p]);
-      else if (x[p] > ubf[p]) consider(c, -1, x[p] - ubf[p], ubf[p]);
+      if (x[p] < lbf[p])
+        consider(c, 1, lbf[p] - x[p], lbf[p]);
+      else if (x[p] > ubf[p])
+        consider(c, -1, x[p] - ubf[p], ubf[p]);
     }
     return best_c >= 0;
   }
@@ -381,9 +387,12 @@ struct ActiveSetSolver::Workspace {
     for (Index j = 0; j < q; ++j) {
       const Index c = act_id[j];
       const double yv = -act_side[j] * lambda[j];
-      if (c < Me) result.y_eq[c] = yv;
-      else if (c < Me + Mi) result.y_A[c - Me] = yv;
-      else result.y_bounds[free_vars[c - Me - Mi]] = yv;
+      if (c < Me)
+        result.y_eq[c] = yv;
+      else if (c < Me + Mi)
+        result.y_A[c - Me] = yv;
+      else
+        result.y_bounds[free_vars[c - Me - Mi]] = yv;
     }
     if (nf < N) {
       // Multipliers of the fixed and pinned variables close the stationarity equations.
@@ -489,8 +498,8 @@ struct ActiveSetSolver::Workspace {
         rememberActiveSet();  // the next pass starts from this pass's active set
         continue;
       }
-      if ((result.status == QpStatus::infeasible ||
-           result.status == QpStatus::numerical_error) && num_pinned > 0) {
+      if ((result.status == QpStatus::infeasible || result.status == QpStatus::numerical_error) &&
+          num_pinned > 0) {
         // The pins may be what makes it infeasible: solve again without them.
         clearPins();
         result.status = QpStatus::solved;
@@ -640,10 +649,10 @@ struct ActiveSetSolver::Workspace {
         }
         if (k < 0 && !independent) {
           result.status = QpStatus::infeasible;
-          detail::setQpMessage(result, "%s %ld conflicts with the active constraints",
-                     p_equality ? "equality row" : (isRow(p) ? "row" : "bound of variable"),
-                     static_cast<long>(isRow(p) ? (p_equality ? p : p - Me)
-                                                : free_vars[p - Me - Mi]));
+          detail::setQpMessage(
+              result, "%s %ld conflicts with the active constraints",
+              p_equality ? "equality row" : (isRow(p) ? "row" : "bound of variable"),
+              static_cast<long>(isRow(p) ? (p_equality ? p : p - Me) : free_vars[p - Me - Mi]));
           return;
         }
         ++result.iterations;

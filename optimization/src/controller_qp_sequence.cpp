@@ -1,7 +1,8 @@
 #include "mcid/optimization/controller_qp_sequence.hpp"
 
-#include <Eigen/Geometry>
 #include <random>
+
+#include <Eigen/Geometry>
 
 #include "mcid/model/errors.hpp"
 
@@ -31,8 +32,8 @@ struct ControllerQpSequence::Impl {
   long tick = 0;
 
   // Nominal data and their drift factors (value = nominal ∘ factor).
-  MatrixXd M0, D0, fM, fD;      // mass matrix (nv × nv), contact map D = Jcᵀβ (nv × 16L)
-  VectorXd xs0, fxs;            // reference solution x* = [α̇*; ρ*] that keeps the QP feasible
+  MatrixXd M0, D0, fM, fD;  // mass matrix (nv × nv), contact map D = Jcᵀβ (nv × 16L)
+  VectorXd xs0, fxs;        // reference solution x* = [α̇*; ρ*] that keeps the QP feasible
   VectorXd margin_lo, margin_hi, joint_margin;
   std::vector<MatrixXd> taskA0, taskF;
   std::vector<VectorXd> taskOff0;  // target offsets: b = A x* + offset (tasks conflict)
@@ -159,9 +160,11 @@ struct ControllerQpSequence::Impl {
     specs.push_back({"zmp", 3, all_rho, {50.0, 50.0, multi ? 25.0 : 5.0}, true});
     specs.push_back({"fdist", 3 * L, all_rho, {multi ? 10.0 : 1.0}, true});
     for (int l = 0; l < L; ++l)
-      specs.push_back({"lcop", 3, QpPattern::range(kNv + kGeneratorsPerContact * l,
-                                                   kGeneratorsPerContact),
-                       {10.0}, true});
+      specs.push_back({"lcop",
+                       3,
+                       QpPattern::range(kNv + kGeneratorsPerContact * l, kGeneratorsPerContact),
+                       {10.0},
+                       true});
     for (const auto& s : specs) {
       task_cols.push_back(s.cols);
       pattern.addTask(s.name, s.rows, s.cols);
@@ -262,8 +265,7 @@ struct ControllerQpSequence::Impl {
     drift(fM);
     drift(fD);
     for (auto& f : taskF) drift(f);
-    for (Index i = 0; i < fxs.size(); ++i)
-      fxs[i] += opt.drift * noise() - 0.02 * (fxs[i] - 1.0);
+    for (Index i = 0; i < fxs.size(); ++i) fxs[i] += opt.drift * noise() - 0.02 * (fxs[i] - 1.0);
     write();
   }
 };

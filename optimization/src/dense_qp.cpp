@@ -1,7 +1,8 @@
 #include "mcid/optimization/dense_qp.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
+
+#include <Eigen/Eigenvalues>
 
 #include "mcid/model/errors.hpp"
 #include "mcid/optimization/qp_structure.hpp"
@@ -60,14 +61,17 @@ void checkNotNan(const Eigen::VectorXd& v, const std::string& what, const char* 
     MCID_THROW_UNLESS(!std::isnan(v[i]), InputError, what, ": ", name, "[", i, "] is NaN");
 }
 
-void checkOrdered(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const std::string& what,
-                  const char* lo_name, const char* hi_name) {
+void checkOrdered(const Eigen::VectorXd& lo,
+                  const Eigen::VectorXd& hi,
+                  const std::string& what,
+                  const char* lo_name,
+                  const char* hi_name) {
   for (Eigen::Index i = 0; i < lo.size(); ++i) {
-    MCID_THROW_UNLESS(lo[i] <= hi[i], InputError, what, ": ", lo_name, "[", i, "] > ", hi_name,
-                      "[", i, "] (", lo[i], " > ", hi[i], ")");
-    MCID_THROW_UNLESS(lo[i] < kQpInfinity && hi[i] > -kQpInfinity, InputError, what, ": ",
-                      lo_name, "/", hi_name, "[", i, "] leaves no feasible value (", lo[i], ", ",
-                      hi[i], ")");
+    MCID_THROW_UNLESS(lo[i] <= hi[i], InputError, what, ": ", lo_name, "[", i, "] > ", hi_name, "[",
+                      i, "] (", lo[i], " > ", hi[i], ")");
+    MCID_THROW_UNLESS(lo[i] < kQpInfinity && hi[i] > -kQpInfinity, InputError, what, ": ", lo_name,
+                      "/", hi_name, "[", i, "] leaves no feasible value (", lo[i], ", ", hi[i],
+                      ")");
   }
 }
 

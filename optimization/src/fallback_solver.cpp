@@ -45,12 +45,11 @@ const QpResult& FallbackSolver::solve(const DenseQp& qp, WarmStart warm) {
     // infeasibility) and name both.
     result_.backend = QpBackend::none;
     result_.status = primary_status;
-    std::snprintf(result_.message.data(), result_.message.size(),
-                  "both backends failed: %s said %s, %s said %s",
-                  std::string(primary_->name()).c_str(),
-                  std::string(toString(primary_status)).c_str(),
-                  std::string(secondary_->name()).c_str(),
-                  std::string(toString(second.status)).c_str());
+    std::snprintf(
+        result_.message.data(), result_.message.size(),
+        "both backends failed: %s said %s, %s said %s", std::string(primary_->name()).c_str(),
+        std::string(toString(primary_status)).c_str(), std::string(secondary_->name()).c_str(),
+        std::string(toString(second.status)).c_str());
   }
   return result_;
 }

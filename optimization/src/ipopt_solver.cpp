@@ -1,15 +1,16 @@
 #include "mcid/optimization/ipopt_solver.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
 #include <vector>
 
+#include "qp_input_check.hpp"
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
 #include "mcid/model/errors.hpp"
 #include "mcid/optimization/kkt.hpp"
-#include "qp_input_check.hpp"
 
 namespace mcid {
 
@@ -27,8 +28,8 @@ double clampInf(double v) {
 /// The QP as an Ipopt NLP. Structural nonzeros come from the QpStructure patterns.
 class QpTnlp final : public Ipopt::TNLP {
  public:
-  explicit QpTnlp(const QpStructure& s) : n_(s.num_variables), me_(s.num_equalities),
-                                          mi_(s.num_inequalities) {
+  explicit QpTnlp(const QpStructure& s)
+      : n_(s.num_variables), me_(s.num_equalities), mi_(s.num_inequalities) {
     for (Index j = 0; j < n_; ++j)
       for (Index i = j; i < n_; ++i)
         if (i == j || s.H_pattern(i, j) || s.H_pattern(j, i)) {
@@ -58,8 +59,11 @@ class QpTnlp final : public Ipopt::TNLP {
   Eigen::VectorXd x, z_l, z_u, lambda;  // warm-start input, then the solution
   double objective = 0.0;
 
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac,
-                    Ipopt::Index& nnz_h, IndexStyleEnum& style) override {
+  bool get_nlp_info(Ipopt::Index& n,
+                    Ipopt::Index& m,
+                    Ipopt::Index& nnz_jac,
+                    Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
     n = static_cast<int>(n_);
     m = static_cast<int>(me_ + mi_);
     nnz_jac = static_cast<int>(j_row_.size());
@@ -68,8 +72,12 @@ class QpTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
-                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+  bool get_bounds_info(Ipopt::Index,
+                       Ipopt::Number* x_l,
+                       Ipopt::Number* x_u,
+                       Ipopt::Index,
+                       Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
     for (Index j = 0; j < n_; ++j) {
       x_l[j] = clampInf(qp->lb[j]);
       x_u[j] = clampInf(qp->ub[j]);
@@ -82,8 +90,14 @@ class QpTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x0, bool init_z,
-                          Ipopt::Number* zl0, Ipopt::Number* zu0, Ipopt::Index, bool init_lambda,
+  bool get_starting_point(Ipopt::Index,
+                          bool init_x,
+                          Ipopt::Number* x0,
+                          bool init_z,
+                          Ipopt::Number* zl0,
+                          Ipopt::Number* zu0,
+                          Ipopt::Index,
+                          bool init_lambda,
                           Ipopt::Number* lambda0) override {
     for (Index j = 0; j < n_; ++j) {
       if (init_x) x0[j] = warm ? x[j] : 0.0;
@@ -111,16 +125,22 @@ class QpTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_g(Ipopt::Index, const Ipopt::Number* xp, bool, Ipopt::Index,
-              Ipopt::Number* gp) override {
+  bool eval_g(
+      Ipopt::Index, const Ipopt::Number* xp, bool, Ipopt::Index, Ipopt::Number* gp) override {
     const Eigen::Map<const Eigen::VectorXd> xv(xp, n_);
     if (me_ > 0) Eigen::Map<Eigen::VectorXd>(gp, me_).noalias() = qp->A_eq * xv;
     if (mi_ > 0) Eigen::Map<Eigen::VectorXd>(gp + me_, mi_).noalias() = qp->A * xv;
     return true;
   }
 
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index nele,
-                  Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
+  bool eval_jac_g(Ipopt::Index,
+                  const Ipopt::Number*,
+                  bool,
+                  Ipopt::Index,
+                  Ipopt::Index nele,
+                  Ipopt::Index* rows,
+                  Ipopt::Index* cols,
+                  Ipopt::Number* values) override {
     if (values == nullptr) {
       for (int k = 0; k < nele; ++k) {
         rows[k] = j_row_[k];
@@ -135,9 +155,17 @@ class QpTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index,
-              const Ipopt::Number*, bool, Ipopt::Index nele, Ipopt::Index* rows,
-              Ipopt::Index* cols, Ipopt::Number* values) override {
+  bool eval_h(Ipopt::Index,
+              const Ipopt::Number*,
+              bool,
+              Ipopt::Number obj_factor,
+              Ipopt::Index,
+              const Ipopt::Number*,
+              bool,
+              Ipopt::Index nele,
+              Ipopt::Index* rows,
+              Ipopt::Index* cols,
+              Ipopt::Number* values) override {
     if (values == nullptr) {
       for (int k = 0; k < nele; ++k) {
         rows[k] = h_row_[k];
@@ -149,10 +177,17 @@ class QpTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* xp,
-                         const Ipopt::Number* zl, const Ipopt::Number* zu, Ipopt::Index,
-                         const Ipopt::Number*, const Ipopt::Number* lam, Ipopt::Number obj,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn,
+                         Ipopt::Index,
+                         const Ipopt::Number* xp,
+                         const Ipopt::Number* zl,
+                         const Ipopt::Number* zu,
+                         Ipopt::Index,
+                         const Ipopt::Number*,
+                         const Ipopt::Number* lam,
+                         Ipopt::Number obj,
+                         const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     x = Eigen::Map<const Eigen::VectorXd>(xp, n_);
     z_l = Eigen::Map<const Eigen::VectorXd>(zl, n_);
     z_u = Eigen::Map<const Eigen::VectorXd>(zu, n_);
@@ -251,8 +286,7 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
   r.kkt = KktResiduals{};
   auto finish = [&]() -> const QpResult& {
     r.solve_us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
   if (!detail::qpSizesMatch(qp, m.n, m.me, m.mi, r) ||

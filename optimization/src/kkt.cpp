@@ -13,8 +13,8 @@ struct RowCheck {
 
 // One constraint lo ≤ v ≤ hi with multiplier y (y > 0: upper active, y < 0: lower active).
 // `scale` is the row's floating-point scale max(1, Σ|a_j x_j|).
-void checkRow(double v, double lo, double hi, double y, double scale, double y_scale,
-              RowCheck& acc) {
+void checkRow(
+    double v, double lo, double hi, double y, double scale, double y_scale, RowCheck& acc) {
   const double s_lo = std::isfinite(lo) ? std::max(1.0, std::abs(lo)) : 1.0;
   const double s_hi = std::isfinite(hi) ? std::max(1.0, std::abs(hi)) : 1.0;
   if (v < lo) acc.primal = std::max(acc.primal, (lo - v) / std::max(scale, s_lo));
@@ -38,7 +38,8 @@ void checkRow(double v, double lo, double hi, double y, double scale, double y_s
 
 }  // namespace
 
-KktResiduals computeKktResiduals(const DenseQp& qp, const Eigen::Ref<const Eigen::VectorXd>& x,
+KktResiduals computeKktResiduals(const DenseQp& qp,
+                                 const Eigen::Ref<const Eigen::VectorXd>& x,
                                  const Eigen::Ref<const Eigen::VectorXd>& y_eq,
                                  const Eigen::Ref<const Eigen::VectorXd>& y_A,
                                  const Eigen::Ref<const Eigen::VectorXd>& y_bounds) {
@@ -68,8 +69,7 @@ KktResiduals computeKktResiduals(const DenseQp& qp, const Eigen::Ref<const Eigen
   double dual = 0.0;
   for (Eigen::Index j = 0; j < n; ++j) {
     double r = qp.g[j] + y_bounds[j] + qp.H.col(j).dot(x);
-    double s = std::abs(qp.g[j]) + std::abs(y_bounds[j]) +
-               qp.H.col(j).cwiseAbs().dot(x.cwiseAbs());
+    double s = std::abs(qp.g[j]) + std::abs(y_bounds[j]) + qp.H.col(j).cwiseAbs().dot(x.cwiseAbs());
     if (has_eq) {
       r += qp.A_eq.col(j).dot(y_eq);
       s += qp.A_eq.col(j).cwiseAbs().dot(y_eq.cwiseAbs());

@@ -1,9 +1,10 @@
 #include "mcid/optimization/qp_benchmark.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include <Eigen/Cholesky>
 
 #include "mcid/optimization/active_set_solver.hpp"
 #include "mcid/optimization/ipopt_solver.hpp"
@@ -14,8 +15,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }
 
-std::vector<double> timeSolves(QpSolver& solver, ControllerQpSequence& seq, WarmStart warm,
-                               int ticks, int* failures) {
+std::vector<double> timeSolves(
+    QpSolver& solver, ControllerQpSequence& seq, WarmStart warm, int ticks, int* failures) {
   std::vector<double> us;
   us.reserve(static_cast<std::size_t>(ticks));
   int failed = 0;
@@ -92,8 +93,8 @@ std::vector<QpBenchRow> runQpBenchmark(const QpBenchOptions& options) {
         solver.setup(seq.structure(), QpSettings{});
         timeSolves(solver, seq, warm, 2);
         int failures = 0;
-        auto us = timeSolves(solver, seq, warm, std::min(options.ipopt_ticks, options.ticks),
-                             &failures);
+        auto us =
+            timeSolves(solver, seq, warm, std::min(options.ipopt_ticks, options.ticks), &failures);
         add("ipopt", mode, std::move(us), failures);
       }
     }

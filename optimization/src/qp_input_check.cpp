@@ -29,12 +29,10 @@ bool qpSizesMatch(const DenseQp& qp, Index n, Index m_eq, Index m_in, QpResult& 
 bool qpValuesUsable(const DenseQp& qp, QpResult& out) {
   const Index n = qp.H.rows(), m_eq = qp.A_eq.rows(), m_in = qp.A.rows();
   // Fast path (vectorised); the loops below only run to name the culprit.
-  const bool bounds_ok = (qp.lb.array() <= qp.ub.array()).all() &&
-                         (qp.lb.array() < kQpInfinity).all() &&
-                         (qp.ub.array() > -kQpInfinity).all() &&
-                         (qp.lb_A.array() <= qp.ub_A.array()).all() &&
-                         (qp.lb_A.array() < kQpInfinity).all() &&
-                         (qp.ub_A.array() > -kQpInfinity).all();
+  const bool bounds_ok =
+      (qp.lb.array() <= qp.ub.array()).all() && (qp.lb.array() < kQpInfinity).all() &&
+      (qp.ub.array() > -kQpInfinity).all() && (qp.lb_A.array() <= qp.ub_A.array()).all() &&
+      (qp.lb_A.array() < kQpInfinity).all() && (qp.ub_A.array() > -kQpInfinity).all();
   if (bounds_ok && qp.H.allFinite() && qp.g.allFinite() && qp.A_eq.allFinite() &&
       qp.b_eq.allFinite() && qp.A.allFinite())
     return true;
@@ -51,8 +49,8 @@ bool qpValuesUsable(const DenseQp& qp, QpResult& out) {
     }
     if (std::isnan(qp.lb[j]) || std::isnan(qp.ub[j]) || !(qp.lb[j] <= qp.ub[j]) ||
         qp.lb[j] == kQpInfinity || qp.ub[j] == -kQpInfinity) {
-      setQpMessage(out, "bounds of x[%ld] are empty or NaN: lb = %g, ub = %g",
-                   static_cast<long>(j), qp.lb[j], qp.ub[j]);
+      setQpMessage(out, "bounds of x[%ld] are empty or NaN: lb = %g, ub = %g", static_cast<long>(j),
+                   qp.lb[j], qp.ub[j]);
       return false;
     }
   }

@@ -19,8 +19,12 @@ std::vector<Index> QpPattern::range(Index first, Index count) {
   return c;
 }
 
-Index QpPattern::add(std::vector<QpBlock>& blocks, Index& total, const char* kind,
-                     std::string name, Index rows, std::vector<Index> columns) {
+Index QpPattern::add(std::vector<QpBlock>& blocks,
+                     Index& total,
+                     const char* kind,
+                     std::string name,
+                     Index rows,
+                     std::vector<Index> columns) {
   MCID_THROW_UNLESS(rows > 0, InputError, "QpPattern: ", kind, " '", name,
                     "': expected at least one row, got ", rows);
   MCID_THROW_UNLESS(!columns.empty(), InputError, "QpPattern: ", kind, " '", name,
@@ -28,9 +32,9 @@ Index QpPattern::add(std::vector<QpBlock>& blocks, Index& total, const char* kin
   for (std::size_t k = 0; k < columns.size(); ++k) {
     MCID_THROW_UNLESS(columns[k] >= 0 && columns[k] < n_, InputError, "QpPattern: ", kind, " '",
                       name, "': column ", columns[k], " out of range [0, ", n_, ")");
-    MCID_THROW_UNLESS(k == 0 || columns[k] > columns[k - 1], InputError, "QpPattern: ", kind,
-                      " '", name, "': columns must be sorted and unique, got ", columns[k - 1],
-                      " then ", columns[k]);
+    MCID_THROW_UNLESS(k == 0 || columns[k] > columns[k - 1], InputError, "QpPattern: ", kind, " '",
+                      name, "': columns must be sorted and unique, got ", columns[k - 1], " then ",
+                      columns[k]);
   }
   blocks.push_back(QpBlock{std::move(name), rows, std::move(columns), total});
   total += rows;
@@ -57,8 +61,8 @@ QpStructure QpPattern::structure() const {
   // H pattern = pattern(A_obᵀ A_ob) ∪ diagonal (γ), symbolically with CSparse.
   Index nnz = 0;
   for (const auto& b : tasks_) nnz += b.rows * static_cast<Index>(b.columns.size());
-  cs_di* T = cs_di_spalloc(static_cast<int>(std::max<Index>(task_rows_, 1)),
-                           static_cast<int>(n_), static_cast<int>(nnz + n_), 1, 1);
+  cs_di* T = cs_di_spalloc(static_cast<int>(std::max<Index>(task_rows_, 1)), static_cast<int>(n_),
+                           static_cast<int>(nnz + n_), 1, 1);
   for (const auto& b : tasks_)
     for (Index r = 0; r < b.rows; ++r)
       for (Index c : b.columns)

@@ -116,8 +116,8 @@ void QpProblem::form(DenseQp& qp) {
       }
     }
   }
-  auto scatterRows = [](const std::vector<QpBlock>& blocks, const std::vector<Eigen::MatrixXd>& vals,
-                        Eigen::MatrixXd& A) {
+  auto scatterRows = [](const std::vector<QpBlock>& blocks,
+                        const std::vector<Eigen::MatrixXd>& vals, Eigen::MatrixXd& A) {
     A.setZero();
     for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
       const auto& cols = blocks[bi].columns;

@@ -14,8 +14,11 @@ Eigen::VectorXd defaultStandingConfiguration(const Model& model, const RobotConf
   return q;
 }
 
-ContactPlan holdPlan(const Model& model, const RobotConfig& robot, const Eigen::VectorXd& q,
-                     const std::vector<std::string>& surfaces, double duration,
+ContactPlan holdPlan(const Model& model,
+                     const RobotConfig& robot,
+                     const Eigen::VectorXd& q,
+                     const std::vector<std::string>& surfaces,
+                     double duration,
                      const std::vector<Eigen::Vector3d>& ratios) {
   MCID_THROW_UNLESS(!surfaces.empty(), InputError, "hold plan: no surfaces");
   MCID_THROW_UNLESS(ratios.empty() || ratios.size() == surfaces.size(), InputError,
@@ -30,8 +33,8 @@ ContactPlan holdPlan(const Model& model, const RobotConfig& robot, const Eigen::
   phase.com_height = data.com_position.z();
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
     const int s = robot.surfaceIndex(surfaces[i]);
-    MCID_THROW_UNLESS(s >= 0, InputError, "hold plan: unknown surface '", surfaces[i], "' of robot '",
-                      robot.name, "'");
+    MCID_THROW_UNLESS(s >= 0, InputError, "hold plan: unknown surface '", surfaces[i],
+                      "' of robot '", robot.name, "'");
     const ContactSurfaceConfig& sc = robot.surfaces[s];
     plan.contacts.push_back({sc.name, sc.vertices, sc.friction, {}});
     const Transform X = framePose(model, data, model.frameIndex(sc.frame));
@@ -39,8 +42,9 @@ ContactPlan holdPlan(const Model& model, const RobotConfig& robot, const Eigen::
     pc.contact = static_cast<int>(i);
     pc.p_WS = X.translation;
     pc.R_WS = X.rotation;
-    pc.ratio = ratios.empty() ? Eigen::Vector3d::Constant(1.0 / static_cast<double>(surfaces.size()))
-                              : ratios[i];
+    pc.ratio = ratios.empty()
+                   ? Eigen::Vector3d::Constant(1.0 / static_cast<double>(surfaces.size()))
+                   : ratios[i];
     phase.contacts.push_back(pc);
   }
   plan.phases.push_back(phase);

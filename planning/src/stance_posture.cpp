@@ -1,8 +1,9 @@
 #include "mcid/planning/stance_posture.hpp"
 
+#include <random>
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
-#include <random>
 
 #include "mcid/model/configuration.hpp"
 #include "mcid/model/errors.hpp"
@@ -14,8 +15,10 @@ namespace mcid {
 
 namespace {
 
-StancePostureResult descend(const Model& model, const Eigen::VectorXd& q_reference,
-                            const Eigen::VectorXd& q_start, const std::vector<PostureTarget>& targets,
+StancePostureResult descend(const Model& model,
+                            const Eigen::VectorXd& q_reference,
+                            const Eigen::VectorXd& q_start,
+                            const std::vector<PostureTarget>& targets,
                             const StancePostureSettings& settings) {
   const int nv = model.nv(), nj = model.jointCount();
   const int rows = 6 * static_cast<int>(targets.size());
@@ -79,7 +82,8 @@ StancePostureResult descend(const Model& model, const Eigen::VectorXd& q_referen
 
 }  // namespace
 
-StancePostureResult solveStancePosture(const Model& model, const Eigen::VectorXd& q_reference,
+StancePostureResult solveStancePosture(const Model& model,
+                                       const Eigen::VectorXd& q_reference,
                                        const std::vector<PostureTarget>& targets,
                                        const StancePostureSettings& settings) {
   checkConfiguration(model, q_reference, "stance posture: q_reference");

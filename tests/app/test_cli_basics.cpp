@@ -1,7 +1,6 @@
 // The CLI's contract common to all subcommands: help, version, exit statuses.
-#include <gtest/gtest.h>
-
 #include "cli_runner.hpp"
+#include <gtest/gtest.h>
 
 namespace mcid::test {
 

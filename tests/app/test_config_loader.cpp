@@ -1,7 +1,7 @@
 // The robot configuration loader: the shipped file loads; bad files name the key path.
+#include "cli_runner.hpp"
 #include <gtest/gtest.h>
 
-#include "cli_runner.hpp"
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/model/errors.hpp"
@@ -34,7 +34,8 @@ TEST(RobotConfigLoader, ShippedTalosLoads) {
 }
 
 TEST(RobotConfigLoader, UnknownKeyNamesItsPath) {
-  const auto msg = errorOf("name: r\nurdf: " + urdf() + "\nsurfaces: []\nimu: {frame: a, typo: 1}\n");
+  const auto msg =
+      errorOf("name: r\nurdf: " + urdf() + "\nsurfaces: []\nimu: {frame: a, typo: 1}\n");
   EXPECT_NE(msg.find("imu.typo: unknown key"), std::string::npos) << msg;
 }
 

@@ -1,8 +1,8 @@
 // Controller presets: the shipped ones carry Table 2's values; bad files name the key path;
 // --set-style overrides reach the struct.
+#include "cli_runner.hpp"
 #include <gtest/gtest.h>
 
-#include "cli_runner.hpp"
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/model/errors.hpp"
 
@@ -35,7 +35,8 @@ TEST(ControllerParamsLoader, BipedalPresetIsTable2) {
 }
 
 TEST(ControllerParamsLoader, MultiContactPresetIsTable2) {
-  const ControllerParams p = config::loadControllerParams(config::controllerPresetPath("multi_contact"));
+  const ControllerParams p =
+      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
   EXPECT_EQ(p.base.weight, 10000);
   EXPECT_EQ(p.chest.mask, (Vector6d() << 0, 0, 0, 1, 0.1, 1).finished());
   EXPECT_EQ(p.hands.pose.gains.kp, 1000);
@@ -45,9 +46,10 @@ TEST(ControllerParamsLoader, MultiContactPresetIsTable2) {
 }
 
 TEST(ControllerParamsLoader, OverridesReachTheStruct) {
-  const ControllerParams p = config::loadControllerParams(
-      config::controllerPresetPath("bipedal"),
-      {"torque_law.lambda=0.2", "anti_windup.enabled=false", "tasks.feet.admittance.null_space=false"});
+  const ControllerParams p =
+      config::loadControllerParams(config::controllerPresetPath("bipedal"),
+                                   {"torque_law.lambda=0.2", "anti_windup.enabled=false",
+                                    "tasks.feet.admittance.null_space=false"});
   EXPECT_EQ(p.torque_law.lambda, 0.2);
   EXPECT_FALSE(p.anti_windup.enabled);
   EXPECT_FALSE(p.feet.admittance.null_space);
@@ -56,12 +58,14 @@ TEST(ControllerParamsLoader, OverridesReachTheStruct) {
 TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
   EXPECT_NE(errorOf("tasks: {posture: {kp: 1, kpp: 2}}").find("tasks.posture.kpp: unknown key"),
             std::string::npos);
-  EXPECT_NE(errorOf("torque_law: {lambda: fast}").find("torque_law.lambda: expected a number, got 'fast'"),
+  EXPECT_NE(errorOf("torque_law: {lambda: fast}")
+                .find("torque_law.lambda: expected a number, got 'fast'"),
             std::string::npos);
   EXPECT_NE(errorOf("torque_law: {lambda: -1}").find("torque_law.lambda: lambda must be > 0"),
             std::string::npos);
-  EXPECT_NE(errorOf("tasks: {zmp: {mask: [1, 1]}}").find("tasks.zmp.mask: expected 3 numbers, got 2"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf("tasks: {zmp: {mask: [1, 1]}}").find("tasks.zmp.mask: expected 3 numbers, got 2"),
+      std::string::npos);
   EXPECT_NE(errorOf("qp: {solver: osqp}").find("qp.solver: expected auto, active-set or ipopt"),
             std::string::npos);
   EXPECT_NE(errorOf("preset: x\n", {"torque_law.lambda=3"}).find("torque_law: no such key"),

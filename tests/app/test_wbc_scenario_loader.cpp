@@ -1,8 +1,8 @@
 // Scenarios of the whole-body controller: preset, scenario params merged over it, --set on
 // controller.params, plan files; bad ones name the scenario file and the key path.
+#include "cli_runner.hpp"
 #include <gtest/gtest.h>
 
-#include "cli_runner.hpp"
 #include "mcid/config/paths.hpp"
 #include "mcid/config/scenario_loader.hpp"
 #include "mcid/model/errors.hpp"
@@ -31,8 +31,10 @@ TEST(WbcScenarioLoader, ShippedScenariosCarryTheirPresetAndPlan) {
   EXPECT_EQ(stand.controller.wbc.preset, "bipedal");
   EXPECT_EQ(stand.controller.wbc.torque_law.lambda, 2.0);
   EXPECT_TRUE(stand.controller.plan_file.empty());  // hold plan
-  EXPECT_EQ(stand.controller.support_surfaces, (std::vector<std::string>{"left_sole", "right_sole"}));
-  const Scenario walk = config::loadScenario(config::dataRoot() + "/config/scenarios/flat_walk.yaml");
+  EXPECT_EQ(stand.controller.support_surfaces,
+            (std::vector<std::string>{"left_sole", "right_sole"}));
+  const Scenario walk =
+      config::loadScenario(config::dataRoot() + "/config/scenarios/flat_walk.yaml");
   EXPECT_NE(walk.controller.plan_file.find("bipedal_walk.yaml"), std::string::npos);
 }
 
@@ -51,7 +53,8 @@ TEST(WbcScenarioLoader, ParamsMergeOverThePresetAndSetOverridesThem) {
 TEST(WbcScenarioLoader, BadControllerSectionsNameFileAndKey) {
   std::string msg = errorOf("  type: wbc\n  params: {torque_law: {lamda: 2}}\n");
   EXPECT_NE(msg.find("wbc_scenario.yaml: controller.params.torque_law.lamda: unknown key"),
-            std::string::npos) << msg;
+            std::string::npos)
+      << msg;
   msg = errorOf("  type: wbc\n  preset: sprinting\n");
   EXPECT_NE(msg.find("controller.preset: no preset 'sprinting'"), std::string::npos) << msg;
   msg = errorOf("  type: wbc\n  plan: missing_plan.yaml\n");
@@ -59,9 +62,11 @@ TEST(WbcScenarioLoader, BadControllerSectionsNameFileAndKey) {
   msg = errorOf("  type: wbc\n  support_surfaces: [left_foot]\n");
   EXPECT_NE(msg.find("unknown contact surface 'left_foot'"), std::string::npos) << msg;
   msg = errorOf("  type: wbc\n", {"controller.params.torque_law.gain=half_mass"});
-  EXPECT_NE(msg.find("torque_law.gain: expected diagonal_mass or full_mass"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("torque_law.gain: expected diagonal_mass or full_mass"), std::string::npos)
+      << msg;
   msg = errorOf("  type: hold\n", {"controller.params.torque_law.lambda=3"});
-  EXPECT_NE(msg.find("controller.params exists only for controller type wbc"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("controller.params exists only for controller type wbc"), std::string::npos)
+      << msg;
 }
 
 }  // namespace mcid::test

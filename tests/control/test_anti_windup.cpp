@@ -1,13 +1,13 @@
 // Anti-windup (eqs. 27–29): |u_c,i| ≤ ū_i always, the whole vector is scaled (its direction is
 // kept), nothing changes within the bounds.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
 #include "eigen_compare.hpp"
+#include "seeded_rng.hpp"
+#include <gtest/gtest.h>
+
 #include "mcid/control/anti_windup.hpp"
 #include "mcid/model/errors.hpp"
-#include "seeded_rng.hpp"
 
 namespace mcid::test {
 

@@ -1,11 +1,11 @@
 // DCM balance (eqs. 30–34): the gains of eq. 33 place the closed-loop poles where asked, and the
 // closed loop with a first-order ZMP response recovers from a push exponentially.
-#include <gtest/gtest.h>
-
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
 
 #include "mcid/control/dcm_balance.hpp"
 #include "mcid/model/errors.hpp"
@@ -26,8 +26,8 @@ Eigen::Matrix3d closedLoop(double w, double gp, const DcmGains& k) {
 
 TEST(DcmGains, PlaceThePolesOfEq33) {
   for (double w : {2.5, 3.13, 4.0}) {
-    for (const Eigen::Vector3d& poles : {Eigen::Vector3d(3, 4, 20), Eigen::Vector3d(1, 1, 1),
-                                         Eigen::Vector3d(2, 6, 15)}) {
+    for (const Eigen::Vector3d& poles :
+         {Eigen::Vector3d(3, 4, 20), Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(2, 6, 15)}) {
       const double gp = 25.0;
       const DcmGains k = dcmGains(w, gp, poles);
       Eigen::EigenSolver<Eigen::Matrix3d> es(closedLoop(w, gp, k));

@@ -1,9 +1,9 @@
 // Each kind of bad sensor data is rejected with its own fault and culprit; good data passes.
-#include <gtest/gtest.h>
-
 #include <limits>
 
 #include "alloc_counter.hpp"
+#include <gtest/gtest.h>
+
 #include "mcid/control/measurement_check.hpp"
 #include "mcid/control/safe_command.hpp"
 
@@ -46,12 +46,18 @@ TEST(MeasurementCheck, RejectsEachFaultAndNamesTheCulprit) {
   const Case cases[] = {
       {MeasurementFault::kNonFinite, 1, [](RobotMeasurements& m) { m.joint_position[1] = kNan; }},
       {MeasurementFault::kNonFinite, 2, [](RobotMeasurements& m) { m.joint_velocity[2] = kNan; }},
-      {MeasurementFault::kNonFinite, 1, [](RobotMeasurements& m) { m.wrenches[1].torque.x() = kNan; }},
-      {MeasurementFault::kNonFinite, -1, [](RobotMeasurements& m) { m.imu.angular_velocity.y() = kNan; }},
-      {MeasurementFault::kJointPositionOutOfRange, 0, [](RobotMeasurements& m) { m.joint_position[0] = 1.5; }},
-      {MeasurementFault::kJointVelocityOutOfRange, 2, [](RobotMeasurements& m) { m.joint_velocity[2] = -7.0; }},
-      {MeasurementFault::kWrenchOutOfRange, 0, [](RobotMeasurements& m) { m.wrenches[0].force.z() = 5e4; }},
-      {MeasurementFault::kImuInvalid, -1, [](RobotMeasurements& m) { m.imu.orientation.coeffs() *= 1.1; }},
+      {MeasurementFault::kNonFinite, 1,
+       [](RobotMeasurements& m) { m.wrenches[1].torque.x() = kNan; }},
+      {MeasurementFault::kNonFinite, -1,
+       [](RobotMeasurements& m) { m.imu.angular_velocity.y() = kNan; }},
+      {MeasurementFault::kJointPositionOutOfRange, 0,
+       [](RobotMeasurements& m) { m.joint_position[0] = 1.5; }},
+      {MeasurementFault::kJointVelocityOutOfRange, 2,
+       [](RobotMeasurements& m) { m.joint_velocity[2] = -7.0; }},
+      {MeasurementFault::kWrenchOutOfRange, 0,
+       [](RobotMeasurements& m) { m.wrenches[0].force.z() = 5e4; }},
+      {MeasurementFault::kImuInvalid, -1,
+       [](RobotMeasurements& m) { m.imu.orientation.coeffs() *= 1.1; }},
       {MeasurementFault::kWrongSize, -1, [](RobotMeasurements& m) { m.wrenches.pop_back(); }},
   };
   for (const auto& c : cases) {
@@ -68,7 +74,7 @@ TEST(MeasurementCheck, RejectsTimeThatDoesNotAdvance) {
   RobotMeasurements m = f.good();
   EXPECT_EQ(f.check.check(m), MeasurementFault::kNone);
   EXPECT_EQ(f.check.check(m), MeasurementFault::kStale);  // same time stamp again
-  m.time += 1.0;                                           // a one-second gap
+  m.time += 1.0;                                          // a one-second gap
   EXPECT_EQ(f.check.check(m), MeasurementFault::kStale);
 }
 

@@ -19,7 +19,8 @@ class PlanFollowerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     model_ = new Model(buildModelFromUrdf(config::defaultUrdfPath()));
-    plan_ = new ContactPlan(config::loadContactPlan(config::dataRoot() + "/config/plans/bipedal_walk.yaml"));
+    plan_ = new ContactPlan(
+        config::loadContactPlan(config::dataRoot() + "/config/plans/bipedal_walk.yaml"));
     centroidal_ = new CentroidalReference(optimizeComTrajectory(*plan_));
   }
   static void TearDownTestSuite() {
@@ -29,8 +30,9 @@ class PlanFollowerTest : public ::testing::Test {
   }
   ContactSet contacts() const {
     const std::vector<Eigen::Vector2d> sole{{0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}};
-    return ContactSet(*model_, {{"left_sole", model_->frameIndex("left_sole_link"), sole, 0.7, 0, 0},
-                                {"right_sole", model_->frameIndex("right_sole_link"), sole, 0.7, 1, 0}});
+    return ContactSet(*model_,
+                      {{"left_sole", model_->frameIndex("left_sole_link"), sole, 0.7, 0, 0},
+                       {"right_sole", model_->frameIndex("right_sole_link"), sole, 0.7, 1, 0}});
   }
   static Model* model_;
   static ContactPlan* plan_;
@@ -44,7 +46,8 @@ CentroidalReference* PlanFollowerTest::centroidal_ = nullptr;
 template <class Touching>
 void advance(PlanFollower& f, ContactSet& c, double seconds, Touching touching) {
   for (int i = 0; i < static_cast<int>(seconds * 1000.0 + 0.5); ++i) {
-    for (int k = 0; k < c.size(); ++k) c.state(k).force_sensor_in_contact = touching(k, f.reference());
+    for (int k = 0; k < c.size(); ++k)
+      c.state(k).force_sensor_in_contact = touching(k, f.reference());
     f.update(1e-3, c);
   }
 }
@@ -92,8 +95,10 @@ TEST_F(PlanFollowerTest, EarlyTouchdownSkipsAheadAndLateOneHolds) {
 }
 
 TEST_F(PlanFollowerTest, RejectsAContactThePlanDoesNotHave) {
-  const std::vector<Eigen::Vector2d> palm{{0.05, 0.08}, {-0.05, 0.08}, {-0.05, -0.08}, {0.05, -0.08}};
-  ContactSet hands(*model_, {{"left_palm", model_->frameIndex("left_palm_link"), palm, 0.7, -1, 0}});
+  const std::vector<Eigen::Vector2d> palm{
+      {0.05, 0.08}, {-0.05, 0.08}, {-0.05, -0.08}, {0.05, -0.08}};
+  ContactSet hands(*model_,
+                   {{"left_palm", model_->frameIndex("left_palm_link"), palm, 0.7, -1, 0}});
   EXPECT_THROW(PlanFollower(*plan_, *centroidal_, hands, 0.05, {}), InputError);
 }
 

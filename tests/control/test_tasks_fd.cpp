@@ -4,12 +4,13 @@
 //   central differences, relative tolerance 1e-7);
 // - wrench tasks: A ρ equals the quantity computed directly from the vertex forces f = β ρ;
 // - the PD parts of b equal the gains times errors computed independently.
-#include <gtest/gtest.h>
-
-#include <Eigen/Geometry>
 #include <functional>
 
 #include "eigen_compare.hpp"
+#include "seeded_rng.hpp"
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
 #include "mcid/control/admittance_task.hpp"
 #include "mcid/control/angular_momentum_task.hpp"
 #include "mcid/control/contact_set.hpp"
@@ -23,7 +24,6 @@
 #include "mcid/model/errors.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/contact_surface.hpp"
-#include "seeded_rng.hpp"
 
 namespace mcid::test {
 namespace {
@@ -31,7 +31,9 @@ namespace {
 constexpr int kStates = 20;
 constexpr double kFdTol = 1e-7;  // relative, Richardson-extrapolated central differences
 
-std::string talosUrdf() { return std::string(MCID_SOURCE_ROOT) + "/data/robots/talos/talos_wbc.urdf"; }
+std::string talosUrdf() {
+  return std::string(MCID_SOURCE_ROOT) + "/data/robots/talos/talos_wbc.urdf";
+}
 
 std::vector<Eigen::Vector2d> solePolygon() {
   return {{0.10, 0.05}, {-0.10, 0.05}, {-0.10, -0.05}, {0.10, -0.05}};
@@ -41,10 +43,15 @@ class TaskOracle : public ::testing::Test {
  protected:
   TaskOracle()
       : model_(buildModelFromUrdf(talosUrdf())),
-        contacts_(model_, {{"left_sole", model_.frameIndex("left_sole_link"), solePolygon(), 0.7, -1, 0},
-                           {"right_sole", model_.frameIndex("right_sole_link"), solePolygon(), 0.5, -1, 0},
-                           {"left_palm", model_.frameIndex("left_palm_link"),
-                            {{0.05, 0.08}, {-0.05, 0.08}, {-0.05, -0.08}, {0.05, -0.08}}, 0.6, -1, 0}}) {
+        contacts_(model_,
+                  {{"left_sole", model_.frameIndex("left_sole_link"), solePolygon(), 0.7, -1, 0},
+                   {"right_sole", model_.frameIndex("right_sole_link"), solePolygon(), 0.5, -1, 0},
+                   {"left_palm",
+                    model_.frameIndex("left_palm_link"),
+                    {{0.05, 0.08}, {-0.05, 0.08}, {-0.05, -0.08}, {0.05, -0.08}},
+                    0.6,
+                    -1,
+                    0}}) {
     frames_ = {model_.frameIndex("left_sole_link"), model_.frameIndex("torso_2_link")};
     contacts_.setFrameSlots(static_cast<int>(frames_.size()));
     for (FrameIndex f : contacts_.trackedFrames()) frames_.push_back(f);
@@ -58,7 +65,9 @@ class TaskOracle : public ::testing::Test {
 
   /// Richardson central difference of f along q ⊕ α t (f evaluated with `probe_`).
   template <class R>
-  R flow(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const std::function<R(const Eigen::VectorXd&)>& f) {
+  R flow(const Eigen::VectorXd& q,
+         const Eigen::VectorXd& v,
+         const std::function<R(const Eigen::VectorXd&)>& f) {
     auto central = [&](double h) -> R {
       return (f(integrate(model_, q, v, h)) - f(integrate(model_, q, v, -h))) / (2.0 * h);
     };
@@ -115,7 +124,8 @@ TEST_F(TaskOracle, FrameTaskPdTermUsesTheRotationVectorError) {
   const Eigen::VectorXd v = rng.uniformVector(model_.nv());
   update(*data_, q, v);
   FrameTarget target;
-  const Eigen::Matrix3d dR = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, -1).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d dR =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, -1).normalized()).toRotationMatrix();
   target.pose.rotation = dR * data_->frames[0].pose.rotation;
   target.pose.translation = data_->frames[0].pose.translation + Eigen::Vector3d(0.1, -0.2, 0.05);
   target.velocity << 0.1, 0, 0, 0, 0.2, 0;
@@ -130,14 +140,16 @@ TEST_F(TaskOracle, FrameTaskPdTermUsesTheRotationVectorError) {
 }
 
 TEST_F(TaskOracle, PostureTaskIsPdOnTheJoints) {
-  PostureTask task(model_, {{800.0, 200.0}, 10.0});
+  PostureTask task(model_, PostureTaskParams{});  // Table 2: PD 800, 200
   SeededRng rng(13);
   const int nj = model_.jointCount();
   const Eigen::VectorXd q = rng.uniformVector(nj), qd = rng.uniformVector(nj);
-  const Eigen::VectorXd qt = rng.uniformVector(nj), qdt = rng.uniformVector(nj), qddt = rng.uniformVector(nj);
+  const Eigen::VectorXd qt = rng.uniformVector(nj), qdt = rng.uniformVector(nj),
+                        qddt = rng.uniformVector(nj);
   task.setTarget(qt, qdt, qddt);
   task.update(q, qd);
-  EXPECT_TRUE(nearAbs(task.b(), Eigen::VectorXd(800.0 * (qt - q) + 200.0 * (qdt - qd) + qddt), 1e-12));
+  EXPECT_TRUE(
+      nearAbs(task.b(), Eigen::VectorXd(800.0 * (qt - q) + 200.0 * (qdt - qd) + qddt), 1e-12));
   const Eigen::VectorXd alpha = rng.uniformVector(model_.nv());
   EXPECT_TRUE(nearAbs(task.A() * alpha, alpha.tail(nj), 0.0));
 }
@@ -168,15 +180,17 @@ TEST_F(TaskOracle, ZmpComTaskJacobianDriftAndLip) {
     const Eigen::Vector2d omega(3.1, 3.3), zmp(0.05, -0.02);
     task.setReference(omega, zmp, 0.0, 0.0, 0.0);
     task.update(*data_);
-    const Eigen::Vector3d rate = flow<Eigen::Vector3d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector3d {
-      update(*probe_, qq, v);
-      return probe_->com_position;
-    });
+    const Eigen::Vector3d rate =
+        flow<Eigen::Vector3d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector3d {
+          update(*probe_, qq, v);
+          return probe_->com_position;
+        });
     worst = std::max(worst, relErr(task.A() * v, rate));
-    const Eigen::Vector3d drift = flow<Eigen::Vector3d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector3d {
-      update(*probe_, qq, v);
-      return probe_->J_com * v;
-    });
+    const Eigen::Vector3d drift =
+        flow<Eigen::Vector3d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector3d {
+          update(*probe_, qq, v);
+          return probe_->J_com * v;
+        });
     worst = std::max(worst, relErr(task.accelerationObjective() - task.b(), drift));
     // LIP objective (eq. 12 with eq. 34): p̈_xy = ω² (p_G − p_ref).
     const Eigen::Vector3d& c = data_->com_position;
@@ -198,10 +212,11 @@ TEST_F(TaskOracle, AngularMomentumTaskJacobianAndDrift) {
     task.update(*data_);
     with_gain.update(*data_);
     worst = std::max(worst, relErr(task.A() * v, data_->centroidal_momentum.tail<3>()));
-    const Eigen::Vector3d drift = flow<Eigen::Vector3d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector3d {
-      update(*probe_, qq, v);
-      return probe_->A_c.bottomRows<3>() * v;
-    });
+    const Eigen::Vector3d drift =
+        flow<Eigen::Vector3d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector3d {
+          update(*probe_, qq, v);
+          return probe_->A_c.bottomRows<3>() * v;
+        });
     worst = std::max(worst, relErr(-task.b(), drift));
     // eq. 49: b = −K k_G − Ȧ_c,ω α.
     EXPECT_TRUE(nearAbs(Eigen::Vector3d(with_gain.b() - task.b()),
@@ -272,23 +287,30 @@ TEST_F(TaskOracle, NullSpaceAdmittanceProjectsTheForceError) {
   EXPECT_TRUE(nearAbs(null_space.wrenchError().head<3>(), proj, 1e-12));
   EXPECT_TRUE(nearAbs(plain.wrenchError().head<3>(), e0, 1e-12));
   // eq. 42 / 45: V̇_ob = −Kp [f err; n err] (the derivative term starts at zero).
-  EXPECT_TRUE(nearAbs(null_space.accelerationObjective().head<3>(), Eigen::Vector3d(-2.0 * proj), 1e-12));
-  EXPECT_TRUE(nearAbs(null_space.accelerationObjective().tail<3>(),
-                      Eigen::Vector3d(-3.0 * (s0.wrench_reference.tail<3>() - s0.wrench_measured.tail<3>())), 1e-12));
+  EXPECT_TRUE(
+      nearAbs(null_space.accelerationObjective().head<3>(), Eigen::Vector3d(-2.0 * proj), 1e-12));
+  EXPECT_TRUE(nearAbs(
+      null_space.accelerationObjective().tail<3>(),
+      Eigen::Vector3d(-3.0 * (s0.wrench_reference.tail<3>() - s0.wrench_measured.tail<3>())),
+      1e-12));
 }
 
 class WrenchTaskOracle : public TaskOracle {
  protected:
   // Vertex forces f = β ρ of contact c, in the world, with the vertex positions.
-  void vertexForces(int c, const Eigen::VectorXd& rho, std::vector<Eigen::Vector3d>& points,
+  void vertexForces(int c,
+                    const Eigen::VectorXd& rho,
+                    std::vector<Eigen::Vector3d>& points,
                     std::vector<Eigen::Vector3d>& forces) {
     const ContactState& s = contacts_.state(c);
     const auto& verts = contacts_.description(c).vertices;
     const Eigen::Matrix<double, 3, 4> beta =
         frictionPyramidGenerators(s.surface_pose.rotation, contacts_.description(c).friction);
     for (std::size_t k = 0; k < verts.size(); ++k) {
-      points.push_back(s.surface_pose.translation + s.surface_pose.rotation.leftCols<2>() * verts[k]);
-      forces.push_back(beta * rho.segment(contacts_.generatorOffset(c) + 4 * static_cast<int>(k), 4));
+      points.push_back(s.surface_pose.translation +
+                       s.surface_pose.rotation.leftCols<2>() * verts[k]);
+      forces.push_back(beta *
+                       rho.segment(contacts_.generatorOffset(c) + 4 * static_cast<int>(k), 4));
     }
   }
   void setUpState(SeededRng& rng) {
@@ -326,7 +348,8 @@ TEST_F(WrenchTaskOracle, ForceDistributionTaskIsFMinusSigmaTotal) {
   ForceDistributionTask task(contacts_, {});
   for (int k = 0; k < kStates; ++k) {
     setUpState(rng);
-    for (int c = 0; c < contacts_.size(); ++c) contacts_.state(c).ratio = rng.uniformVector(3, 0, 1);
+    for (int c = 0; c < contacts_.size(); ++c)
+      contacts_.state(c).ratio = rng.uniformVector(3, 0, 1);
     task.update(contacts_);
     const Eigen::VectorXd rho = rng.uniformVector(contacts_.totalGenerators(), 0, 100);
     std::vector<Eigen::Vector3d> totals(3, Eigen::Vector3d::Zero());
@@ -340,7 +363,8 @@ TEST_F(WrenchTaskOracle, ForceDistributionTaskIsFMinusSigmaTotal) {
     }
     Eigen::VectorXd expected(9);
     for (int c = 0; c < 3; ++c)
-      expected.segment<3>(3 * c) = totals[c] - contacts_.state(c).ratio.cwiseProduct(sum);  // eq. 39
+      expected.segment<3>(3 * c) =
+          totals[c] - contacts_.state(c).ratio.cwiseProduct(sum);  // eq. 39
     EXPECT_TRUE(nearRel(Eigen::VectorXd(task.A() * rho), expected, 1e-12));
   }
 }
@@ -355,7 +379,8 @@ TEST_F(WrenchTaskOracle, LocalCopTaskIsTheMomentAboutTheAnchor) {
     std::vector<Eigen::Vector3d> p, f;
     vertexForces(1, rho, p, f);
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < p.size(); ++i) moment += (p[i] - contacts_.state(1).anchor).cross(f[i]);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      moment += (p[i] - contacts_.state(1).anchor).cross(f[i]);
     EXPECT_TRUE(nearRel(Eigen::Vector3d(task.A() * rho), moment, 1e-12));
   }
   contacts_.state(1).enabled = false;
@@ -380,13 +405,14 @@ TEST_F(TaskOracle, SelfCollisionRowIsTheDistanceRate) {
     const Eigen::VectorXd v = rng.uniformVector(model_.nv());
     computeAllTerms(model_, d, q, v);
     collision.compute(d, A, lower);
-    const Eigen::Vector2d rate = flow<Eigen::Vector2d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector2d {
-      computeAllTerms(model_, probe, qq, v);
-      Eigen::MatrixXd Ap(2, model_.nv());
-      Eigen::VectorXd lp(2);
-      collision.compute(probe, Ap, lp);
-      return collision.distances();
-    });
+    const Eigen::Vector2d rate =
+        flow<Eigen::Vector2d>(q, v, [&](const Eigen::VectorXd& qq) -> Eigen::Vector2d {
+          computeAllTerms(model_, probe, qq, v);
+          Eigen::MatrixXd Ap(2, model_.nv());
+          Eigen::VectorXd lp(2);
+          collision.compute(probe, Ap, lp);
+          return collision.distances();
+        });
     worst = std::max(worst, relErr(A * v, rate));
   }
   EXPECT_LE(worst, 1e-6);  // closest points move along the segments: d is C¹ almost everywhere

@@ -1,11 +1,11 @@
 // The tilt observer converges to the true vertical from a wrong initial guess while the IMU
 // rotates and accelerates, and is exact at rest; tilt + yaw recompose the rotation.
-#include <gtest/gtest.h>
-
-#include <Eigen/Geometry>
 #include <cmath>
 
 #include "eigen_compare.hpp"
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
 #include "mcid/control/tilt_observer.hpp"
 
 namespace mcid::test {
@@ -21,8 +21,10 @@ TEST(TiltObserver, ConvergesWhileTheImuSwaysAndAccelerates) {
   for (int i = 0; i < 6000; ++i) {
     const double t = i * dt;
     const Eigen::Vector3d w(0.4 * std::cos(1.3 * t), -0.3 * std::sin(0.9 * t), 0.2);  // IMU frame
-    const Eigen::Vector3d v_world(0.1 * std::sin(2 * t), 0.05 * std::cos(t), 0.02 * std::sin(3 * t));
-    const Eigen::Vector3d a_world(0.2 * std::cos(2 * t), -0.05 * std::sin(t), 0.06 * std::cos(3 * t));
+    const Eigen::Vector3d v_world(0.1 * std::sin(2 * t), 0.05 * std::cos(t),
+                                  0.02 * std::sin(3 * t));
+    const Eigen::Vector3d a_world(0.2 * std::cos(2 * t), -0.05 * std::sin(t),
+                                  0.06 * std::cos(3 * t));
     const Eigen::Vector3d a_m = R.transpose() * (a_world + Eigen::Vector3d(0, 0, g));
     obs.update(w, a_m, R.transpose() * v_world, dt);
     R = R * Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix();
@@ -37,9 +39,9 @@ TEST(TiltObserver, ConvergesWhileTheImuSwaysAndAccelerates) {
 
 TEST(TiltObserver, RestsOnTheTrueVertical) {
   TiltObserver obs;
-  const Eigen::Matrix3d R =
-      (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitY()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix();
   const Eigen::Vector3d truth = R.transpose().col(2);
   obs.reset(truth);
   for (int i = 0; i < 1000; ++i)

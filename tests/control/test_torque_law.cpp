@@ -1,11 +1,11 @@
 // The passivity-based torque law (eqs. 22–24) drives s = α_r − α to zero exponentially on a
 // fixed-base two-link arm with exact dynamics: V = ½ sᵀMs obeys V̇ = −sᵀKs when Ṁ − 2C is skew.
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <cmath>
 
 #include "eigen_compare.hpp"
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
 #include "mcid/control/torque_law.hpp"
 
 namespace mcid::test {

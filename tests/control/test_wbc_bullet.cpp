@@ -1,8 +1,7 @@
 // The whole-body controller closes the loop in Bullet (friction on, compliant soles): a short
 // stand in the default test set, so that every change meets the real plant.
-#include <gtest/gtest.h>
-
 #include "scenario_runs.hpp"
+#include <gtest/gtest.h>
 
 namespace mcid::test {
 

@@ -1,9 +1,8 @@
 // Closed-loop scenarios of the whole-body controller in Bullet (label slow): standing 20 s and
 // rejecting pushes at the waist, shifting the weight by the ratios, the 11-step walk with and
 // without a sideways push mid-walk. Each assertion is what the scenario promises its user.
-#include <gtest/gtest.h>
-
 #include "scenario_runs.hpp"
+#include <gtest/gtest.h>
 
 namespace mcid::test {
 
@@ -18,8 +17,9 @@ TEST(WbcBulletSlow, StandsTwentySeconds) {
 TEST(WbcBulletSlow, SurvivesTheIssuesPushesAtTheWaist) {
   // 0.1 s at t = 5 s: 150 N sideways both ways, 120 N forward and backward.
   for (const char* force : {"0,150,0", "0,-150,0", "120,0,0", "-120,0,0"}) {
-    const ScenarioRun run = runScenario("stand.yaml", std::string("push_") + force,
-                                        std::string("--duration 10 --push base_link,5,0.1,") + force);
+    const ScenarioRun run =
+        runScenario("stand.yaml", std::string("push_") + force,
+                    std::string("--duration 10 --push base_link,5,0.1,") + force);
     EXPECT_EQ(run.exit_code, 0) << force << ": " << run.output;
     EXPECT_EQ(run.summary["fell"], false) << force;
   }
@@ -29,7 +29,8 @@ TEST(WbcBulletSlow, ShiftsTheWeightByTheRatios) {
   const ScenarioRun run = runScenario("weight_shift.yaml", "weight_shift");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_LE(run.metric("ratio_error_steady_max"), 0.05);
-  RecordProperty("ratio_error_steady_max", ::testing::PrintToString(run.metric("ratio_error_steady_max")));
+  RecordProperty("ratio_error_steady_max",
+                 ::testing::PrintToString(run.metric("ratio_error_steady_max")));
 }
 
 TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
@@ -46,7 +47,8 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   const RunLog log = run.log();
   std::vector<const std::vector<double>*> torques;
   for (const auto& name : log.names)
-    if (name.rfind("tau_", 0) == 0 && name.rfind("tau_friction_", 0) != 0) torques.push_back(&log[name]);
+    if (name.rfind("tau_", 0) == 0 && name.rfind("tau_friction_", 0) != 0)
+      torques.push_back(&log[name]);
   int transitions = 0;
   for (const std::string contact : {"left_sole", "right_sole"}) {
     const auto& enabled = log[contact + "_enabled"];
@@ -56,7 +58,8 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
       ++transitions;
       for (std::size_t k = i - 1; k <= i + 1; ++k) {
         EXPECT_LE(std::abs(force[k] - force[k - 1]), 10.0) << contact << " at tick " << i;
-        for (const auto* tau : torques) EXPECT_LE(std::abs((*tau)[k] - (*tau)[k - 1]), 5.0) << contact;
+        for (const auto* tau : torques)
+          EXPECT_LE(std::abs((*tau)[k] - (*tau)[k - 1]), 5.0) << contact;
       }
     }
   }

@@ -1,13 +1,13 @@
 // The whole-body controller on TALOS standing on the rigid-contact plant (the model's own
-// dynamics, soles welded): it holds the CoM on the plan, sends finite torques within limits, allocates nothing
-// per tick, and answers each injected fault with its safe command.
-#include <gtest/gtest.h>
-
+// dynamics, soles welded): it holds the CoM on the plan, sends finite torques within limits,
+// allocates nothing per tick, and answers each injected fault with its safe command.
 #include <limits>
 
 #include "alloc_counter.hpp"
-#include "mcid/bullet_sim/rigid_contact_plant.hpp"
 #include "wbc_fixture.hpp"
+#include <gtest/gtest.h>
+
+#include "mcid/bullet_sim/rigid_contact_plant.hpp"
 
 namespace mcid::test {
 namespace {
@@ -19,8 +19,9 @@ class WbcRigidPlant : public ::testing::Test {
   static StandingSetup* setup_;
 
   void SetUp() override {
-    plant_ = std::make_unique<RigidContactPlant>(setup_->model, setup_->robot, setup_->q0,
-                                          std::vector<std::string>{"left_sole", "right_sole"});
+    plant_ =
+        std::make_unique<RigidContactPlant>(setup_->model, setup_->robot, setup_->q0,
+                                            std::vector<std::string>{"left_sole", "right_sole"});
     measurements_ = RobotMeasurements(setup_->model.jointCount(),
                                       static_cast<int>(setup_->robot.force_sensors.size()));
     tau_ = Eigen::VectorXd::Zero(setup_->model.jointCount());
@@ -47,8 +48,8 @@ TEST_F(WbcRigidPlant, StandsOnThePlanWithFiniteTorquesWithinLimits) {
   for (int i = 0; i < 2000; ++i) {
     plant_->measure(measurements_);
     c->update(measurements_, tau_);
-    ASSERT_EQ(c->lastSafetyReason(), SafetyReason::kNone) << "tick " << i << ": "
-                                                         << c->lastQpResult().messageView();
+    ASSERT_EQ(c->lastSafetyReason(), SafetyReason::kNone)
+        << "tick " << i << ": " << c->lastQpResult().messageView();
     ASSERT_TRUE(tau_.allFinite());
     ASSERT_TRUE((tau_.cwiseAbs().array() <= limits.array() + 1e-9).all());
     plant_->step(tau_, 1e-3);
@@ -88,11 +89,20 @@ TEST_F(WbcRigidPlant, RejectsEachMeasurementFaultWithTheSafeCommand) {
     void (*spoil)(RobotMeasurements&);
   };
   const Fault faults[] = {
-      {"NaN joint position", MeasurementFault::kNonFinite, [](RobotMeasurements& m) { m.joint_position[3] = std::numeric_limits<double>::quiet_NaN(); }},
-      {"NaN wrench", MeasurementFault::kNonFinite, [](RobotMeasurements& m) { m.wrenches[0].force.z() = std::numeric_limits<double>::quiet_NaN(); }},
-      {"joint out of range", MeasurementFault::kJointPositionOutOfRange, [](RobotMeasurements& m) { m.joint_position[0] = 5.0; }},
-      {"absurd wrench", MeasurementFault::kWrenchOutOfRange, [](RobotMeasurements& m) { m.wrenches[1].force.z() = 1e6; }},
-      {"IMU invalid", MeasurementFault::kImuInvalid, [](RobotMeasurements& m) { m.imu.orientation.coeffs() << 0, 0, 0, 3; }},
+      {"NaN joint position", MeasurementFault::kNonFinite,
+       [](RobotMeasurements& m) {
+         m.joint_position[3] = std::numeric_limits<double>::quiet_NaN();
+       }},
+      {"NaN wrench", MeasurementFault::kNonFinite,
+       [](RobotMeasurements& m) {
+         m.wrenches[0].force.z() = std::numeric_limits<double>::quiet_NaN();
+       }},
+      {"joint out of range", MeasurementFault::kJointPositionOutOfRange,
+       [](RobotMeasurements& m) { m.joint_position[0] = 5.0; }},
+      {"absurd wrench", MeasurementFault::kWrenchOutOfRange,
+       [](RobotMeasurements& m) { m.wrenches[1].force.z() = 1e6; }},
+      {"IMU invalid", MeasurementFault::kImuInvalid,
+       [](RobotMeasurements& m) { m.imu.orientation.coeffs() << 0, 0, 0, 3; }},
       {"stale", MeasurementFault::kStale, [](RobotMeasurements& m) { m.time -= 1e-3; }},
   };
   (void)nan;

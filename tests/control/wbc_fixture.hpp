@@ -2,9 +2,10 @@
 // TALOS standing at its default posture with a whole-body controller and a double-support plan,
 // shared by the controller's tests and benchmarks.
 
-#include <Eigen/Geometry>
 #include <memory>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"

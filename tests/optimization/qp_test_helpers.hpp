@@ -1,8 +1,9 @@
 #pragma once
 // Seeded random QPs for the optimization tests.
 
-#include "mcid/optimization/dense_qp.hpp"
 #include "seeded_rng.hpp"
+
+#include "mcid/optimization/dense_qp.hpp"
 
 namespace mcid::test {
 

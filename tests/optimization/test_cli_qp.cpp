@@ -1,16 +1,15 @@
 // `mcid qp solve` and `mcid qp bench`: output contract, exit statuses, named input errors.
-#include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
-
 #include "cli_runner.hpp"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace mcid::test {
 namespace {
 
 using nlohmann::json;
 
-const char* const kBoxQp = R"({"H": [[1, 0], [0, 1]], "g": [-2, 3], "lb": [0, 0], "ub": [1, null]})";
+const char* const kBoxQp =
+    R"({"H": [[1, 0], [0, 1]], "g": [-2, 3], "lb": [0, 0], "ub": [1, null]})";
 
 TEST(CliQp, SolvePrintsTheResultContract) {
   for (const char* solver : {"active-set", "ipopt", "auto"}) {
@@ -31,10 +30,10 @@ TEST(CliQp, SolvePrintsTheResultContract) {
 }
 
 TEST(CliQp, EqualityAndRowsFromTheFile) {
-  const auto r = runMcid(
-      "qp solve " +
-      writeTempFile("rows.json",
-                    R"({"H": [[1,0],[0,1]], "A_eq": [[1,1]], "b_eq": [1], "A": [[1,-1]],
+  const auto r =
+      runMcid("qp solve " +
+              writeTempFile("rows.json",
+                            R"({"H": [[1,0],[0,1]], "A_eq": [[1,1]], "b_eq": [1], "A": [[1,-1]],
                         "lb_A": [null], "ub_A": [-0.5]})"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json out = json::parse(r.out);

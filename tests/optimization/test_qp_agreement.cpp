@@ -1,16 +1,16 @@
 // The in-house active-set solver against Ipopt (a second solver, interior point) on seeded
 // random QPs and on the controller-shaped sequence; warm-started sequences against cold solves.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 
 #include "eigen_compare.hpp"
+#include "qp_test_helpers.hpp"
+#include <gtest/gtest.h>
+
 #include "mcid/optimization/active_set_solver.hpp"
 #include "mcid/optimization/controller_qp_sequence.hpp"
 #include "mcid/optimization/ipopt_solver.hpp"
 #include "mcid/optimization/kkt.hpp"
-#include "qp_test_helpers.hpp"
 
 namespace mcid::test {
 namespace {
@@ -47,11 +47,13 @@ TEST(QpAgreement, RandomQpsBothBackendsAgreeAndSatisfyKkt) {
     EXPECT_LE(ri.kkt.dual, 1e-8) << "trial " << trial;
     EXPECT_LE(ri.kkt.complementarity, 1e-8) << "trial " << trial;
     EXPECT_TRUE(nearRel(ra.x, ri.x, 1e-4)) << "trial " << trial;
-    worst_x = std::max(worst_x, (ra.x - ri.x).cwiseAbs().maxCoeff() /
-                                    std::max(1.0, ri.x.cwiseAbs().maxCoeff()));
+    worst_x = std::max(
+        worst_x, (ra.x - ri.x).cwiseAbs().maxCoeff() / std::max(1.0, ri.x.cwiseAbs().maxCoeff()));
   }
-  std::printf("[qp agreement] random: largest objective gap %.3g, largest x gap %.3g, worst KKT "
-              "active-set %.3g, ipopt %.3g\n", worst_gap, worst_x, worst_kkt_as, worst_kkt_ip);
+  std::printf(
+      "[qp agreement] random: largest objective gap %.3g, largest x gap %.3g, worst KKT "
+      "active-set %.3g, ipopt %.3g\n",
+      worst_gap, worst_x, worst_kkt_as, worst_kkt_ip);
 }
 
 struct SequenceCase {
@@ -90,8 +92,8 @@ TEST_P(ControllerSequence, BackendsAgreeAndWarmStartGivesColdAnswers) {
       ASSERT_EQ(ri.status, QpStatus::solved) << "tick " << tick << ": " << ri.messageView();
       const double gap = relativeGap(rw.objective, ri.objective);
       worst_gap = std::max(worst_gap, gap);
-      worst_x = std::max(worst_x, (rw.x - ri.x).cwiseAbs().maxCoeff() /
-                                      std::max(1.0, ri.x.cwiseAbs().maxCoeff()));
+      worst_x = std::max(
+          worst_x, (rw.x - ri.x).cwiseAbs().maxCoeff() / std::max(1.0, ri.x.cwiseAbs().maxCoeff()));
       EXPECT_LE(gap, 1e-6) << "tick " << tick << ": " << rw.objective << " vs " << ri.objective;
       EXPECT_LE(ri.kkt.primal, 1e-8) << "tick " << tick;
       EXPECT_LE(ri.kkt.dual, 1e-8) << "tick " << tick;
@@ -107,10 +109,11 @@ TEST_P(ControllerSequence, BackendsAgreeAndWarmStartGivesColdAnswers) {
     cold.solve(seq.qp(), WarmStart::none);
     EXPECT_EQ(cold.lastFreeVariables(), 68);
   }
-  std::printf("[qp agreement] controller L=%d%s: largest objective gap vs ipopt %.3g, x gap "
-              "%.3g, warm vs cold %.3g, worst KKT %.3g\n", param.contacts,
-              param.hands_fixed ? " (hands fixed)" : "", worst_gap, worst_x, worst_warm_cold,
-              worst_kkt);
+  std::printf(
+      "[qp agreement] controller L=%d%s: largest objective gap vs ipopt %.3g, x gap "
+      "%.3g, warm vs cold %.3g, worst KKT %.3g\n",
+      param.contacts, param.hands_fixed ? " (hands fixed)" : "", worst_gap, worst_x,
+      worst_warm_cold, worst_kkt);
 }
 
 TEST(QpAgreement, WarmStartSurvivesContactsComingAndGoing) {
@@ -143,8 +146,10 @@ TEST(QpAgreement, WarmStartSurvivesContactsComingAndGoing) {
   EXPECT_GE(compared_hands_off, 14);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, ControllerSequence,
-                         ::testing::Values(SequenceCase{2, false}, SequenceCase{4, false},
+INSTANTIATE_TEST_SUITE_P(Shapes,
+                         ControllerSequence,
+                         ::testing::Values(SequenceCase{2, false},
+                                           SequenceCase{4, false},
                                            SequenceCase{4, true}));
 
 }  // namespace

@@ -1,11 +1,11 @@
 // Hand-made QPs with known solutions, one per behaviour, run on both backends; plus the
 // active-set solver's caps, input rejection and the fallback chain.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 
 #include "eigen_compare.hpp"
+#include <gtest/gtest.h>
+
 #include "mcid/model/errors.hpp"
 #include "mcid/optimization/active_set_solver.hpp"
 #include "mcid/optimization/controller_qp_sequence.hpp"
@@ -27,13 +27,14 @@ double tolFor(const std::string& solver) { return solver == "ipopt" ? 1e-6 : 1e-
 
 class QpCases : public ::testing::TestWithParam<std::string> {
  protected:
-  const QpResult& solve(const DenseQp& qp, WarmStart warm = WarmStart::none,
+  const QpResult& solve(const DenseQp& qp,
+                        WarmStart warm = WarmStart::none,
                         QpSettings settings = {}) {
     if (!solver_) {
       solver_ = makeQpSolver(GetParam());
-      solver_->setup(QpStructure::dense(qp.numVariables(), qp.numEqualities(),
-                                        qp.numInequalities()),
-                     settings);
+      solver_->setup(
+          QpStructure::dense(qp.numVariables(), qp.numEqualities(), qp.numInequalities()),
+          settings);
     }
     return solver_->solve(qp, warm);
   }
@@ -183,7 +184,7 @@ TEST_P(QpCases, DegenerateVertexDoesNotCycle) {
   DenseQp qp = DenseQp::zeros(3, 1, 12);
   qp.H.setIdentity();
   qp.g << -1, -1, 0;  // target (1, 1, 0)
-  const double rows[9][3] = {{1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 2, 0}, {2, 1, 0},
+  const double rows[9][3] = {{1, 0, 0}, {0, 1, 0},  {1, 1, 0}, {1, 2, 0}, {2, 1, 0},
                              {1, 1, 1}, {1, 1, -1}, {3, 1, 0}, {1, 3, 0}};
   for (int i = 0; i < 12; ++i) {
     const auto& a = rows[i % 9];
@@ -211,7 +212,7 @@ TEST_P(QpCases, UpdateThenResolve) {
   const auto& first = solve(qp, WarmStart::from_previous);
   ASSERT_EQ(first.status, QpStatus::solved);
   EXPECT_TRUE(nearAbs(first.x, Vector2d(0.5, 0.5), tol()));
-  qp.g << -2, 0;      // target (2, 0): x₀ + x₁ ≤ 1 still active → x = (1.5, −0.5)...
+  qp.g << -2, 0;  // target (2, 0): x₀ + x₁ ≤ 1 still active → x = (1.5, −0.5)...
   qp.lb << -kQpInfinity, 0;  // ...but x₁ ≥ 0 now → x = (1, 0)
   const auto& second = solve(qp, WarmStart::from_previous);
   ASSERT_EQ(second.status, QpStatus::solved) << second.messageView();
@@ -254,11 +255,10 @@ TEST_P(QpCases, EmptyBoundsAreRejected) {
   EXPECT_NE(r.messageView().find("x[0]"), std::string_view::npos) << r.messageView();
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, QpCases, ::testing::Values("active-set", "ipopt"),
-                         [](const auto& info) {
-                           return info.param == "ipopt" ? std::string("Ipopt")
-                                                        : std::string("ActiveSet");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Backends, QpCases, ::testing::Values("active-set", "ipopt"), [](const auto& info) {
+      return info.param == "ipopt" ? std::string("Ipopt") : std::string("ActiveSet");
+    });
 
 TEST(ActiveSet, EveryVariableFixed) {
   // Nothing left to optimise: x is the fixed point, feasibility is checked, multipliers close
@@ -368,9 +368,7 @@ TEST(Fallback, BothFailingSaysSo) {
   EXPECT_EQ(r.primary_status, QpStatus::infeasible);
 }
 
-TEST(MakeQpSolver, UnknownNameIsAnInputError) {
-  EXPECT_THROW(makeQpSolver("osqp"), InputError);
-}
+TEST(MakeQpSolver, UnknownNameIsAnInputError) { EXPECT_THROW(makeQpSolver("osqp"), InputError); }
 
 }  // namespace
 }  // namespace mcid::test

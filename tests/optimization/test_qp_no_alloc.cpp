@@ -1,10 +1,10 @@
 // setup() is the only allocating call: solve() (cold, warm, with fixed variables, failing) and
 // QpProblem::form() allocate nothing afterwards (counted with AllocationCounter).
-#include <gtest/gtest.h>
-
 #include <limits>
 
 #include "alloc_counter.hpp"
+#include <gtest/gtest.h>
+
 #include "mcid/optimization/active_set_solver.hpp"
 #include "mcid/optimization/controller_qp_sequence.hpp"
 #include "mcid/optimization/fallback_solver.hpp"
@@ -39,7 +39,8 @@ TEST_P(NoAlloc, SolveAllocatesNothingAfterSetup) {
   EXPECT_GT(iterations, 40);  // the solves did real work
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, NoAlloc,
+INSTANTIATE_TEST_SUITE_P(Shapes,
+                         NoAlloc,
                          ::testing::Values(ControllerQpOptions{2, false, 0.01, 5},
                                            ControllerQpOptions{4, false, 0.01, 5},
                                            ControllerQpOptions{4, true, 0.01, 5}));

@@ -1,14 +1,13 @@
 // The eq. 14 description: H = Σ AᵀW²A + γI and g = −Σ AᵀW²b formed in place, checked against
 // CSparse's own sparse products of the stacked weighted task matrix; symbolic patterns; bad
 // blocks and malformed dense QPs named in the error.
-#include <gtest/gtest.h>
-
-#include <cs.h>  // CXSparse: declares its own C linkage
-
 #include <functional>
 #include <limits>
 
 #include "eigen_compare.hpp"
+#include <cs.h>  // CXSparse: declares its own C linkage
+#include <gtest/gtest.h>
+
 #include "mcid/model/errors.hpp"
 #include "mcid/optimization/controller_qp_sequence.hpp"
 #include "mcid/optimization/dense_qp.hpp"
@@ -146,16 +145,43 @@ DenseQp goodQp() {
 TEST(ValidateDenseQp, AcceptsAGoodQp) { EXPECT_NO_THROW(validateDenseQp(goodQp())); }
 
 TEST(ValidateDenseQp, NamesTheCulprit) {
-  expectInputError([] { auto q = goodQp(); q.g.resize(3); validateDenseQp(q, "f.json"); },
-                   "f.json: g: expected size 2, got 3");
-  expectInputError([] { auto q = goodQp(); q.H(0, 1) = 1.0; validateDenseQp(q); },
-                   "H is not symmetric");
-  expectInputError([] { auto q = goodQp(); q.H(1, 1) = -1.0; validateDenseQp(q); },
-                   "H is indefinite");
-  expectInputError([] { auto q = goodQp(); q.lb << 1, 0; q.ub << 0, 0; validateDenseQp(q); },
-                   "lb[0] > ub[0]");
-  expectInputError([] { auto q = goodQp(); q.lb_A << 2; q.ub_A << 1; validateDenseQp(q); },
-                   "lb_A[0] > ub_A[0]");
+  expectInputError(
+      [] {
+        auto q = goodQp();
+        q.g.resize(3);
+        validateDenseQp(q, "f.json");
+      },
+      "f.json: g: expected size 2, got 3");
+  expectInputError(
+      [] {
+        auto q = goodQp();
+        q.H(0, 1) = 1.0;
+        validateDenseQp(q);
+      },
+      "H is not symmetric");
+  expectInputError(
+      [] {
+        auto q = goodQp();
+        q.H(1, 1) = -1.0;
+        validateDenseQp(q);
+      },
+      "H is indefinite");
+  expectInputError(
+      [] {
+        auto q = goodQp();
+        q.lb << 1, 0;
+        q.ub << 0, 0;
+        validateDenseQp(q);
+      },
+      "lb[0] > ub[0]");
+  expectInputError(
+      [] {
+        auto q = goodQp();
+        q.lb_A << 2;
+        q.ub_A << 1;
+        validateDenseQp(q);
+      },
+      "lb_A[0] > ub_A[0]");
   expectInputError(
       [] {
         auto q = goodQp();

@@ -1,16 +1,17 @@
 #pragma once
 // gtest assertions for Eigen objects with an explicit absolute or relative tolerance.
 
-#include <gtest/gtest.h>
+#include <sstream>
 
 #include <Eigen/Core>
-#include <sstream>
+#include <gtest/gtest.h>
 
 namespace mcid::test {
 
 /// max |a - b| <= tol
 template <class A, class B>
-::testing::AssertionResult nearAbs(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
+::testing::AssertionResult nearAbs(const Eigen::MatrixBase<A>& a,
+                                   const Eigen::MatrixBase<B>& b,
                                    double tol) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
     return ::testing::AssertionFailure() << "size mismatch: " << a.rows() << "x" << a.cols()
@@ -25,7 +26,8 @@ template <class A, class B>
 
 /// max |a - b| <= tol * max(1, max |b|)
 template <class A, class B>
-::testing::AssertionResult nearRel(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
+::testing::AssertionResult nearRel(const Eigen::MatrixBase<A>& a,
+                                   const Eigen::MatrixBase<B>& b,
                                    double tol) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
     return ::testing::AssertionFailure() << "size mismatch";

@@ -1,17 +1,16 @@
 #pragma once
 // `mcid run` from tests: shipped scenarios, fresh output directories, summaries and logs.
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli_runner.hpp"
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 namespace mcid::test {
 
@@ -73,7 +72,8 @@ struct ScenarioRun {
 };
 
 /// `mcid run config/scenarios/<file> --out <fresh dir> <extra>`.
-inline ScenarioRun runScenario(const std::string& file, const std::string& tag,
+inline ScenarioRun runScenario(const std::string& file,
+                               const std::string& tag,
                                const std::string& extra = "") {
   ScenarioRun run;
   run.dir = outDir(tag);

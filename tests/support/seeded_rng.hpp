@@ -1,8 +1,9 @@
 #pragma once
 // Deterministic random numbers for tests: every test seeds its own generator.
 
-#include <Eigen/Core>
 #include <random>
+
+#include <Eigen/Core>
 
 namespace mcid::test {
 

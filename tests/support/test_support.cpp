@@ -1,11 +1,10 @@
 // The test support itself must be trustworthy: the allocation counter sees allocations.
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <memory>
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 namespace mcid::test {
 

@@ -2,10 +2,11 @@
 
 #include <filesystem>
 
-#include "mcid/config/paths.hpp"
-#include "mcid/model/errors.hpp"
 #include "controller_params_reader.hpp"
 #include "yaml_node.hpp"
+
+#include "mcid/config/paths.hpp"
+#include "mcid/model/errors.hpp"
 
 namespace mcid::config {
 
@@ -54,7 +55,8 @@ void readContactLink(const YamlNode& n, ContactLinkParams& p) {
     if (a.has("moment")) readGains(a["moment"], p.admittance.moment);
     p.admittance.weight = readWeight(a, p.admittance.weight);
     readMask<6>(a, p.admittance.mask);
-    p.admittance.derivative_cutoff_hz = a.getDouble("derivative_cutoff_hz", p.admittance.derivative_cutoff_hz);
+    p.admittance.derivative_cutoff_hz =
+        a.getDouble("derivative_cutoff_hz", p.admittance.derivative_cutoff_hz);
   }
   if (n.has("local_cop")) {
     const YamlNode c = n["local_cop"];
@@ -122,9 +124,12 @@ void readTorqueLaw(const YamlNode& n, TorqueLawParams& p) {
   n.allowOnly({"gain", "lambda", "integral", "rotor_inertia"});
   if (n.has("gain")) {
     const std::string g = n["gain"].asString();
-    if (g == "diagonal_mass") p.gain = TorqueLawParams::Gain::kDiagonalMass;
-    else if (g == "full_mass") p.gain = TorqueLawParams::Gain::kFullMass;
-    else n["gain"].fail("expected diagonal_mass or full_mass, got '" + g + "'");
+    if (g == "diagonal_mass")
+      p.gain = TorqueLawParams::Gain::kDiagonalMass;
+    else if (g == "full_mass")
+      p.gain = TorqueLawParams::Gain::kFullMass;
+    else
+      n["gain"].fail("expected diagonal_mass or full_mass, got '" + g + "'");
   }
   p.lambda = n.getDouble("lambda", p.lambda);
   if (p.lambda <= 0.0) n["lambda"].fail("lambda must be > 0");
@@ -189,9 +194,9 @@ ControllerParams loadControllerParams(const std::string& yaml_path,
 }
 
 ControllerParams readControllerParams(const YamlNode& root) {
-  root.allowOnly({"preset", "tasks", "torque_law", "anti_windup", "dcm", "estimator", "joint_limits",
-                  "self_collision", "qp", "transitions", "safety", "measurement_check",
-                  "torque_limit_fraction"});
+  root.allowOnly({"preset", "tasks", "torque_law", "anti_windup", "dcm", "estimator",
+                  "joint_limits", "self_collision", "qp", "transitions", "safety",
+                  "measurement_check", "torque_limit_fraction"});
   ControllerParams p;
   p.preset = root.getString("preset", p.preset);
   if (root.has("tasks")) readTasks(root["tasks"], p);
@@ -209,19 +214,24 @@ ControllerParams readControllerParams(const YamlNode& root) {
     const YamlNode j = root["joint_limits"];
     j.allowOnly({"position_margin", "position_horizon", "velocity_horizon", "velocity_fraction"});
     p.joint_limits.position_margin = j.getDouble("position_margin", p.joint_limits.position_margin);
-    p.joint_limits.position_horizon = j.getDouble("position_horizon", p.joint_limits.position_horizon);
-    p.joint_limits.velocity_horizon = j.getDouble("velocity_horizon", p.joint_limits.velocity_horizon);
-    p.joint_limits.velocity_fraction = j.getDouble("velocity_fraction", p.joint_limits.velocity_fraction);
+    p.joint_limits.position_horizon =
+        j.getDouble("position_horizon", p.joint_limits.position_horizon);
+    p.joint_limits.velocity_horizon =
+        j.getDouble("velocity_horizon", p.joint_limits.velocity_horizon);
+    p.joint_limits.velocity_fraction =
+        j.getDouble("velocity_fraction", p.joint_limits.velocity_fraction);
   }
   if (root.has("self_collision")) readSelfCollision(root["self_collision"], p.self_collision);
   if (root.has("qp")) {
     const YamlNode q = root["qp"];
-    q.allowOnly({"solver", "regularization", "release_regularization", "max_iterations", "time_limit_us"});
+    q.allowOnly(
+        {"solver", "regularization", "release_regularization", "max_iterations", "time_limit_us"});
     p.qp.solver = q.getString("solver", p.qp.solver);
     if (p.qp.solver != "auto" && p.qp.solver != "active-set" && p.qp.solver != "ipopt")
       q["solver"].fail("expected auto, active-set or ipopt, got '" + p.qp.solver + "'");
     p.qp.regularization = q.getDouble("regularization", p.qp.regularization);
-    p.qp.release_regularization = q.getDouble("release_regularization", p.qp.release_regularization);
+    p.qp.release_regularization =
+        q.getDouble("release_regularization", p.qp.release_regularization);
     p.qp.settings.max_iterations = q.getInt("max_iterations", p.qp.settings.max_iterations);
     p.qp.settings.time_limit_us = q.getDouble("time_limit_us", p.qp.settings.time_limit_us);
   }
@@ -241,8 +251,8 @@ ControllerParams readControllerParams(const YamlNode& root) {
   }
   if (root.has("measurement_check")) {
     const YamlNode m = root["measurement_check"];
-    m.allowOnly({"position_margin", "velocity_factor", "max_force", "max_torque", "max_acceleration",
-                 "max_angular_velocity", "max_time_step"});
+    m.allowOnly({"position_margin", "velocity_factor", "max_force", "max_torque",
+                 "max_acceleration", "max_angular_velocity", "max_time_step"});
     auto& c = p.measurement_check;
     c.position_margin = m.getDouble("position_margin", c.position_margin);
     c.velocity_factor = m.getDouble("velocity_factor", c.velocity_factor);

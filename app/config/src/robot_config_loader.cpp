@@ -2,9 +2,10 @@
 
 #include <filesystem>
 
+#include "yaml_node.hpp"
+
 #include "mcid/config/paths.hpp"
 #include "mcid/model/errors.hpp"
-#include "yaml_node.hpp"
 
 namespace mcid::config {
 
@@ -17,12 +18,15 @@ ContactSurfaceConfig readSurface(const YamlNode& n) {
   s.frame = n["frame"].asString();
   s.friction = n.getDouble("friction", s.friction);
   const std::string kind = n.getString("kind", "foot");
-  if (kind == "hand") s.kind = ContactSurfaceConfig::Kind::kHand;
-  else if (kind != "foot") n["kind"].fail("expected 'foot' or 'hand', got '" + kind + "'");
+  if (kind == "hand")
+    s.kind = ContactSurfaceConfig::Kind::kHand;
+  else if (kind != "foot")
+    n["kind"].fail("expected 'foot' or 'hand', got '" + kind + "'");
   if (s.friction < 0.0) n["friction"].fail("friction coefficient must be >= 0");
   const YamlNode vertices = n["vertices"];
   if (vertices.size() < 3) vertices.fail("a contact polygon needs at least 3 vertices");
-  for (std::size_t i = 0; i < vertices.size(); ++i) s.vertices.emplace_back(vertices.at(i).asVector(2));
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    s.vertices.emplace_back(vertices.at(i).asVector(2));
   // Counter-clockwise, non-degenerate: twice the signed area must be clearly positive.
   double area2 = 0.0;
   for (std::size_t i = 0; i < s.vertices.size(); ++i) {
@@ -70,8 +74,7 @@ RobotConfig loadRobotConfig(const std::string& yaml_path) {
       const YamlNode s = sensors.at(i);
       s.allowOnly({"name", "frame", "surface"});
       ForceSensorConfig f{s["name"].asString(), s["frame"].asString(), s["surface"].asString()};
-      if (cfg.surfaceIndex(f.surface) < 0)
-        s["surface"].fail("unknown surface '" + f.surface + "'");
+      if (cfg.surfaceIndex(f.surface) < 0) s["surface"].fail("unknown surface '" + f.surface + "'");
       cfg.force_sensors.push_back(f);
     }
   }

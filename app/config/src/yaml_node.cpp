@@ -25,7 +25,8 @@ YamlNode YamlNode::loadFile(const std::string& file) {
   try {
     return YamlNode(YAML::LoadFile(file), file, "");
   } catch (const YAML::Exception& e) {
-    throw ConfigError(detail::concat(file, ": line ", e.mark.line + 1, ": malformed YAML: ", e.msg));
+    throw ConfigError(
+        detail::concat(file, ": line ", e.mark.line + 1, ": malformed YAML: ", e.msg));
   }
 }
 
@@ -42,9 +43,7 @@ std::string YamlNode::childPath(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-bool YamlNode::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined();
-}
+bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 
 YamlNode YamlNode::operator[](const std::string& key) const {
   if (!node_.IsMap()) fail("expected a map with key '" + key + "', got " + describe(node_));
@@ -163,8 +162,8 @@ void setScalarByPath(YamlNode& root, const std::string& dotted_path, const std::
     if (!key.empty()) {
       walked += (walked.empty() ? "" : ".") + key;
       if (!node.IsMap() || !node[key].IsDefined())
-        throw ConfigError(root.file() + ": " + walked + ": no such key (from --set " +
-                          dotted_path + ")");
+        throw ConfigError(root.file() + ": " + walked + ": no such key (from --set " + dotted_path +
+                          ")");
       node.reset(node[key]);
     }
     while (bracket != std::string::npos) {
@@ -190,8 +189,7 @@ void setScalarByPath(YamlNode& root, const std::string& dotted_path, const std::
   }
   if (!node.IsScalar())
     throw ConfigError(root.file() + ": " + dotted_path +
-                      ": --set can only override a scalar value, this key holds " +
-                      describe(node));
+                      ": --set can only override a scalar value, this key holds " + describe(node));
   node = value;
 }
 

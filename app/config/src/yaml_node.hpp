@@ -2,13 +2,13 @@
 // The one YAML reader of mcid (internal to mcid::config). Wraps a yaml-cpp node with the file name
 // and the key path that leads to it, so that every error names "<file>: <key.path>: <problem>".
 
-#include <yaml-cpp/yaml.h>
-
-#include <Eigen/Core>
 #include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
 
 namespace mcid::config {
 

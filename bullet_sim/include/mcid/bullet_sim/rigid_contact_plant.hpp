@@ -5,10 +5,11 @@
 // F/T wrenches of the contact forces, an IMU). It isolates the controller from the simulator:
 // the controller's tests and its tick benchmark run on it.
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/robot_measurements.hpp"
 #include "mcid/model/data.hpp"
@@ -20,12 +21,15 @@ namespace mcid {
 class RigidContactPlant {
  public:
   /// `welded`: robot-config surfaces fixed to the world where they are at q0.
-  RigidContactPlant(const Model& model, const RobotConfig& robot, const Eigen::VectorXd& q0,
+  RigidContactPlant(const Model& model,
+                    const RobotConfig& robot,
+                    const Eigen::VectorXd& q0,
                     const std::vector<std::string>& welded);
   ~RigidContactPlant();
 
   /// Applies joint torques (and a world-frame force on the base origin) for dt.
-  void step(const Eigen::Ref<const Eigen::VectorXd>& joint_torques, double dt,
+  void step(const Eigen::Ref<const Eigen::VectorXd>& joint_torques,
+            double dt,
             const Eigen::Vector3d& base_force = Eigen::Vector3d::Zero());
   /// The sensor readings at the current state; `m` sized for the robot's joints and sensors.
   void measure(RobotMeasurements& m);

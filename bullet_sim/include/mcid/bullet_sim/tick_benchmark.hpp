@@ -4,9 +4,10 @@
 // the rigid-contact plant so that the QP's warm start sees real tick-to-tick changes. Behind
 // `mcid bench tick` and benchmarks/bench_tick.cpp.
 
-#include <Eigen/Core>
 #include <memory>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/bullet_sim/rigid_contact_plant.hpp"
 #include "mcid/control/whole_body_controller.hpp"
@@ -29,13 +30,15 @@ struct TickBenchSetup {
 
 /// TALOS at its default posture holding `contact_count` (2: soles, 4: soles and palms) surfaces
 /// where they are, for `duration` s of plan. Allocates.
-TickBenchSetup makeTickBenchSetup(const Model& model, const RobotConfig& robot,
-                                  const ControllerParams& params, int contact_count,
+TickBenchSetup makeTickBenchSetup(const Model& model,
+                                  const RobotConfig& robot,
+                                  const ControllerParams& params,
+                                  int contact_count,
                                   double duration);
 
 struct TickBenchRow {
   int contacts = 0;
-  int variables = 0;  ///< QP size n = nv + generators
+  int variables = 0;                             ///< QP size n = nv + generators
   double median_us = 0.0, p99_us = 0.0;          ///< wall time
   double cpu_median_us = 0.0, cpu_p99_us = 0.0;  ///< thread CPU time
   /// Per-stage medians (µs), as in TickTiming: estimation (checks, plan, floating base), model
@@ -46,7 +49,10 @@ struct TickBenchRow {
 };
 
 /// Times `ticks` control ticks after a warm-up, per contact count.
-TickBenchRow runTickBenchmark(const Model& model, const RobotConfig& robot,
-                              const ControllerParams& params, int contact_count, int ticks);
+TickBenchRow runTickBenchmark(const Model& model,
+                              const RobotConfig& robot,
+                              const ControllerParams& params,
+                              int contact_count,
+                              int ticks);
 
 }  // namespace mcid

@@ -4,7 +4,8 @@
 //   V̇_ob = −Kp (F_r − F) − Kv (Ḟ_r − Ḟ)                                           (eq. 42),
 // or, in its null-space form, with the force error projected by Φ_l = row block l of
 // Φ = I − G_σ J_t so that internal forces do not disturb the force distribution:
-//   f_proj = Φ_l (f_c,r − f_c),  V̇_ob = −Kp [f_proj; n_r − n] − Kv [ḟ_r − ḟ; ṅ_r − ṅ]  (eqs. 43–45).
+//   f_proj = Φ_l (f_c,r − f_c),  V̇_ob = −Kp [f_proj; n_r − n] − Kv [ḟ_r − ḟ; ṅ_r − ṅ]  (eqs.
+//   43–45).
 // A = J_l (the anchor's Jacobian), b = V̇_ob − J̇_l α (eq. 46 with the link's Jacobian). F_r is
 // the QP's wrench of the previous tick (one-step delay, as in the paper); derivatives are
 // filtered finite differences.
@@ -17,17 +18,20 @@
 namespace mcid {
 
 struct AdmittanceTaskParams {
-  bool null_space = true;           ///< eq. 45 (true) or eq. 42 (false)
-  PdGains force{1e-3, 2e-4};        ///< f-PD of Table 2 (bipedal feet)
-  PdGains moment{5e-2, 2e-4};       ///< n-PD of Table 2 (bipedal feet)
-  double weight = 3000.0;           ///< Table 2 (bipedal feet)
+  bool null_space = true;      ///< eq. 45 (true) or eq. 42 (false)
+  PdGains force{1e-3, 2e-4};   ///< f-PD of Table 2 (bipedal feet)
+  PdGains moment{5e-2, 2e-4};  ///< n-PD of Table 2 (bipedal feet)
+  double weight = 3000.0;      ///< Table 2 (bipedal feet)
   Vector6d mask = Vector6d::Ones();
   double derivative_cutoff_hz = 20.0;  ///< first-order filter on the wrench-error derivative
 };
 
 class AdmittanceTask : public Task {
  public:
-  AdmittanceTask(const ContactSet& contacts, int contact, int nv, const AdmittanceTaskParams& params);
+  AdmittanceTask(const ContactSet& contacts,
+                 int contact,
+                 int nv,
+                 const AdmittanceTaskParams& params);
 
   void reset();
   /// Reads the reference and measured wrenches of every contact (for Φ) and this contact's

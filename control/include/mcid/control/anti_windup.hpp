@@ -11,8 +11,8 @@ namespace mcid {
 
 struct AntiWindupParams {
   bool enabled = true;
-  double torque_fraction = 0.1;  ///< p ∈ (0, 1] of eq. 27
-  Eigen::Vector3d max_base_linear_acceleration{0.5, 0.5, 10.0};   ///< v̇_B,max, m/s²
+  double torque_fraction = 0.1;                                      ///< p ∈ (0, 1] of eq. 27
+  Eigen::Vector3d max_base_linear_acceleration{0.5, 0.5, 10.0};      ///< v̇_B,max, m/s²
   Eigen::Vector3d max_base_angular_acceleration_deg{5.0, 5.0, 5.0};  ///< ω̇_B,max, deg/s²
 };
 
@@ -23,7 +23,8 @@ class AntiWindup {
   /// ū of eq. 27 from the total mass m, the whole-body rotational inertia 𝓘 about the CoM and
   /// the joint torque limits τ̄ (the actuated rows). Call when they change (𝓘 does with
   /// posture). With a fixed base only p τ̄ is used.
-  void updateLimits(double mass, const Eigen::Matrix3d& inertia,
+  void updateLimits(double mass,
+                    const Eigen::Matrix3d& inertia,
                     const Eigen::Ref<const Eigen::VectorXd>& joint_torque_limits);
 
   /// Eqs. 28–29: ε = max |u_c,i / ū_i|; if ε > 1, u_c ← u_c / ε. Returns the factor applied

@@ -5,9 +5,10 @@
 // the anchor p_l (the desired local CoP), the anchor's Jacobian, and the measured and reference
 // wrenches, so that tasks and constraints read them without recomputing. Allocation-free per tick.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/robot_measurements.hpp"
 #include "mcid/model/data.hpp"
@@ -37,10 +38,10 @@ struct ContactState {
   Eigen::MatrixXd W;  ///< 6 × 4K wrench matrix about the anchor (eq. 4)
   Matrix6Xd J;        ///< 6 × nv Jacobian of the anchor point (world-aligned)
   Vector6d Jdot_v = Vector6d::Zero();
-  Vector6d velocity = Vector6d::Zero();            ///< of the anchor point, [ṗ; ω]
-  Vector6d wrench_measured = Vector6d::Zero();     ///< from the F/T sensor, at the anchor
-  Vector6d wrench_reference = Vector6d::Zero();    ///< W_l ρ_l of the last QP solution
-  bool force_sensor_in_contact = false;            ///< measured normal force above threshold
+  Vector6d velocity = Vector6d::Zero();          ///< of the anchor point, [ṗ; ω]
+  Vector6d wrench_measured = Vector6d::Zero();   ///< from the F/T sensor, at the anchor
+  Vector6d wrench_reference = Vector6d::Zero();  ///< W_l ρ_l of the last QP solution
+  bool force_sensor_in_contact = false;          ///< measured normal force above threshold
 };
 
 class ContactSet {
@@ -70,7 +71,9 @@ class ContactSet {
   void updateKinematics(const Model& model, const Data& data);
   /// F/T readings → world wrenches at the anchors (needs updateKinematics and frame poses).
   /// A contact is "in contact" when its normal force exceeds `contact_force_threshold` (N).
-  void updateMeasuredWrenches(const Model& model, const Data& data, const RobotMeasurements& m,
+  void updateMeasuredWrenches(const Model& model,
+                              const Data& data,
+                              const RobotMeasurements& m,
                               double contact_force_threshold);
   /// wrench_reference = W_l ρ_l for every contact from the QP's ρ (all generators).
   void updateReferenceWrenches(const Eigen::Ref<const Eigen::VectorXd>& rho);
@@ -93,7 +96,9 @@ class ContactSet {
 /// ZMP of a net wrench [f; n about the world origin] on the horizontal plane z = height:
 /// the point about which the horizontal moment vanishes. Returns false (p unchanged) if the
 /// vertical force is below `min_normal_force`.
-bool zmpOfWrench(const Vector6d& wrench, double height, double min_normal_force,
+bool zmpOfWrench(const Vector6d& wrench,
+                 double height,
+                 double min_normal_force,
                  Eigen::Vector2d& p);
 
 }  // namespace mcid

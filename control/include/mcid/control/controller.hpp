@@ -2,11 +2,12 @@
 // The interface between a controller and whatever runs it (the Bullet harness, a real robot's
 // control loop). A controller reads RobotMeasurements and writes joint torques; nothing else.
 
-#include <Eigen/Core>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/log_registry.hpp"
 #include "mcid/control/robot_measurements.hpp"

@@ -3,8 +3,9 @@
 // bipedal column, section 5's torque-law and anti-windup values). config/controllers/*.yaml
 // presets override them; mcid::config::loadControllerParams reads them.
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "mcid/control/admittance_task.hpp"
 #include "mcid/control/angular_momentum_task.hpp"
@@ -26,15 +27,15 @@ namespace mcid {
 
 /// Tasks and parameters of one kind of contact link (feet or hands).
 struct ContactLinkParams {
-  FrameTaskParams pose;           ///< poseRF/poseLF, poseRH/poseLH
-  AdmittanceTaskParams admittance;///< admiRF/…: null-space admittance
-  LocalCopTaskParams local_cop;   ///< lcopRF/…
+  FrameTaskParams pose;             ///< poseRF/poseLF, poseRH/poseLH
+  AdmittanceTaskParams admittance;  ///< admiRF/…: null-space admittance
+  LocalCopTaskParams local_cop;     ///< lcopRF/…
 };
 
 struct ContactTransitionParams {
-  double ramp_time = 0.05;             ///< s: activation ramp of a contact in and out
-  double contact_force_threshold = 50; ///< N of normal force for touchdown detection
-  double max_phase_shift = 0.2;        ///< s: contact-detection adjustment of a phase (5.1)
+  double ramp_time = 0.05;              ///< s: activation ramp of a contact in and out
+  double contact_force_threshold = 50;  ///< N of normal force for touchdown detection
+  double max_phase_shift = 0.2;         ///< s: contact-detection adjustment of a phase (5.1)
 };
 
 struct ControllerParams {
@@ -47,10 +48,9 @@ struct ControllerParams {
   FrameTaskParams chest{{100.0, 100.0}, 1000.0, (Vector6d() << 0, 0, 0, 1, 1, 1).finished()};
   std::string chest_frame = "torso_2_link";
   ContactLinkParams feet;
-  ContactLinkParams hands{
-      {{40.0, 10.0}, 1000.0, Vector6d::Ones()},
-      {true, {5e-3, 1e-7}, {1e-2, 1e-6}, 2000.0, Vector6d::Ones(), 20.0},
-      {10.0}};
+  ContactLinkParams hands{{{40.0, 10.0}, 1000.0, Vector6d::Ones()},
+                          {true, {5e-3, 1e-7}, {1e-2, 1e-6}, 2000.0, Vector6d::Ones(), 20.0},
+                          {10.0}};
   ZmpComTaskParams com;
   ZmpTaskParams zmp;
   ForceDistributionTaskParams force_distribution;

@@ -7,8 +7,9 @@
 //   minus their kinematic offsets, weighted by the distribution ratios (Σ_l σ_l = I);
 // - velocity likewise from the contacts' kinematic velocities, ω_B from the gyro.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/robot_measurements.hpp"
 #include "mcid/control/tilt_observer.hpp"
@@ -25,21 +26,25 @@ struct FloatingBaseEstimatorParams {
 /// Per contact, what the estimator needs from the plan: its ratio and desired anchor position.
 struct EstimatorContact {
   FrameIndex frame = 0;
-  Eigen::Vector3d ratio = Eigen::Vector3d::Zero();     ///< σ_l (per axis)
+  Eigen::Vector3d ratio = Eigen::Vector3d::Zero();             ///< σ_l (per axis)
   Eigen::Vector3d desired_position = Eigen::Vector3d::Zero();  ///< p_l^d, world
 };
 
 class FloatingBaseEstimator {
  public:
-  FloatingBaseEstimator(const Model& model, FrameIndex imu_frame,
+  FloatingBaseEstimator(const Model& model,
+                        FrameIndex imu_frame,
                         const FloatingBaseEstimatorParams& params = {});
 
   /// Starts from the accelerometer's vertical and the given contacts.
-  void reset(const RobotMeasurements& m, const std::vector<EstimatorContact>& contacts,
+  void reset(const RobotMeasurements& m,
+             const std::vector<EstimatorContact>& contacts,
              double desired_yaw);
   /// One tick. Writes q̂ (nq) and α̂ (nv). Allocation-free.
-  void update(const RobotMeasurements& m, const std::vector<EstimatorContact>& contacts,
-              double desired_yaw, double dt);
+  void update(const RobotMeasurements& m,
+              const std::vector<EstimatorContact>& contacts,
+              double desired_yaw,
+              double dt);
 
   const Eigen::VectorXd& configuration() const { return q_; }  ///< q̂
   const Eigen::VectorXd& velocity() const { return v_; }       ///< α̂

@@ -5,8 +5,9 @@
 // yaw in the world frame); the mask selects them (Table 2: the base uses 001111). Used for the
 // floating base, the chest orientation, the swing feet and the hands.
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "mcid/control/task.hpp"
 #include "mcid/model/data.hpp"

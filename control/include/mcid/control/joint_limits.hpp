@@ -22,8 +22,10 @@ class JointLimits {
 
   /// Acceleration bounds for joint positions q and velocities q̇ (model joint order). When the
   /// state already violates a limit the bounds still satisfy lower ≤ upper (they then brake).
-  void compute(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
-               Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) const;
+  void compute(const Eigen::Ref<const Eigen::VectorXd>& q,
+               const Eigen::Ref<const Eigen::VectorXd>& qd,
+               Eigen::Ref<Eigen::VectorXd> lower,
+               Eigen::Ref<Eigen::VectorXd> upper) const;
 
  private:
   JointLimitParams params_;

@@ -3,9 +3,10 @@
 // Components register the storage they own (it must outlive the registry and never be resized);
 // the closed-loop harness samples the registry into its log each tick.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace mcid {
 
@@ -15,10 +16,13 @@ class LogRegistry {
   void addScalar(const std::string& name, const double* value);
   /// A vector signal of `size` contiguous doubles; columns are named `<name>_<label>` with the
   /// given labels (e.g. {"x","y","z"}), or `<name>_<i>` when labels is empty.
-  void addVector(const std::string& name, const double* data, int size,
+  void addVector(const std::string& name,
+                 const double* data,
+                 int size,
                  const std::vector<std::string>& labels = {});
   template <class Derived>
-  void addVector(const std::string& name, const Eigen::PlainObjectBase<Derived>& v,
+  void addVector(const std::string& name,
+                 const Eigen::PlainObjectBase<Derived>& v,
                  const std::vector<std::string>& labels = {}) {
     addVector(name, v.data(), static_cast<int>(v.size()), labels);
   }

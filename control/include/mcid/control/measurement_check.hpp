@@ -24,19 +24,21 @@ enum class MeasurementFault {
 const char* measurementFaultName(MeasurementFault fault);
 
 struct MeasurementCheckParams {
-  double position_margin = 0.2;       ///< rad (or m) allowed beyond the joint limits
-  double velocity_factor = 3.0;       ///< |q̇| may reach this multiple of the velocity limit
-  double max_force = 1e4;             ///< N, per sensor
-  double max_torque = 2e3;            ///< N·m, per sensor
-  double max_acceleration = 200.0;    ///< m/s², accelerometer
-  double max_angular_velocity = 30.0; ///< rad/s, gyro
-  double max_time_step = 0.05;        ///< s between ticks beyond which data is stale
+  double position_margin = 0.2;        ///< rad (or m) allowed beyond the joint limits
+  double velocity_factor = 3.0;        ///< |q̇| may reach this multiple of the velocity limit
+  double max_force = 1e4;              ///< N, per sensor
+  double max_torque = 2e3;             ///< N·m, per sensor
+  double max_acceleration = 200.0;     ///< m/s², accelerometer
+  double max_angular_velocity = 30.0;  ///< rad/s, gyro
+  double max_time_step = 0.05;         ///< s between ticks beyond which data is stale
 };
 
 class MeasurementCheck {
  public:
-  MeasurementCheck(const MeasurementCheckParams& params, const Eigen::VectorXd& lower,
-                   const Eigen::VectorXd& upper, const Eigen::VectorXd& velocity_limit,
+  MeasurementCheck(const MeasurementCheckParams& params,
+                   const Eigen::VectorXd& lower,
+                   const Eigen::VectorXd& upper,
+                   const Eigen::VectorXd& velocity_limit,
                    int force_sensor_count);
 
   /// Checks one tick; remembers its time for the staleness test of the next one. The index of

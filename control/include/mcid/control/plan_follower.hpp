@@ -5,8 +5,9 @@
 // activation ramp, ratio σ_l, local CoP and target pose (placement or swing). Allocation-free
 // per tick.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/contact_set.hpp"
 #include "mcid/control/frame_task.hpp"
@@ -23,7 +24,7 @@ struct ContactReference {
   double activation = 0.0;  ///< 0..1 ramp in and out of the QP
   Eigen::Vector3d ratio = Eigen::Vector3d::Zero();
   Eigen::Vector2d local_cop = Eigen::Vector2d::Zero();
-  FrameTarget target;       ///< desired surface-frame motion
+  FrameTarget target;  ///< desired surface-frame motion
 };
 
 struct MotionReference {
@@ -38,8 +39,11 @@ struct MotionReference {
 class PlanFollower {
  public:
   /// Every contact of `contacts` must be a contact of the plan (same name); throws InputError.
-  PlanFollower(ContactPlan plan, CentroidalReference centroidal, const ContactSet& contacts,
-               double ramp_time, const PlanClockSettings& clock);
+  PlanFollower(ContactPlan plan,
+               CentroidalReference centroidal,
+               const ContactSet& contacts,
+               double ramp_time,
+               const PlanClockSettings& clock);
 
   void reset(double plan_time = 0.0);
   /// Advances the clock by dt with the contacts' detected touch (contact-set order) and samples

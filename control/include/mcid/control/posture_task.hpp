@@ -2,10 +2,11 @@
 // Joint posture task (eq. 16 with eq. 19): q̈_θ,ob = Kp (q_d − q) + Kd (q̇_d − q̇) + q̈_d over the
 // joint columns of α̇.
 
-#include <Eigen/Core>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/task.hpp"
 #include "mcid/model/model.hpp"

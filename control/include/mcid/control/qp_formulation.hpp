@@ -7,9 +7,10 @@
 // leaving the QP first gets a growing regularisation on its generators, so its force ramps to
 // zero instead of stepping. Setup allocates; every per-tick call is allocation-free.
 
-#include <Eigen/Core>
 #include <memory>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/contact_set.hpp"
 #include "mcid/control/task.hpp"
@@ -21,9 +22,9 @@
 namespace mcid {
 
 struct QpFormulationParams {
-  double regularization = 1e-6;        ///< γ of eq. 14
-  double release_regularization = 1e3; ///< weight on ρ of a contact at activation 0, ramped
-  std::string solver = "auto";         ///< "active-set", "ipopt" or "auto" (active-set, Ipopt fallback)
+  double regularization = 1e-6;         ///< γ of eq. 14
+  double release_regularization = 1e3;  ///< weight on ρ of a contact at activation 0, ramped
+  std::string solver = "auto";  ///< "active-set", "ipopt" or "auto" (active-set, Ipopt fallback)
   QpSettings settings;
 };
 
@@ -31,8 +32,11 @@ class QpFormulation {
  public:
   /// `tasks` are not owned and must outlive the formulation; `self_collision_rows` rows of
   /// inequalities over α̇ are reserved.
-  QpFormulation(const Model& model, const ContactSet& contacts, std::vector<const Task*> tasks,
-                int self_collision_rows, const QpFormulationParams& params);
+  QpFormulation(const Model& model,
+                const ContactSet& contacts,
+                std::vector<const Task*> tasks,
+                int self_collision_rows,
+                const QpFormulationParams& params);
   ~QpFormulation();
 
   int nv() const { return nv_; }
@@ -41,13 +45,15 @@ class QpFormulation {
   /// Copies every task's A, b and weight × mask into the QP.
   void writeTasks();
   /// D = Σ J_lᵀ W_l and the dynamics rows (eqs. 21, 26) from M, h (data) and u_c (integral term).
-  void writeDynamics(const Data& data, const ContactSet& contacts,
+  void writeDynamics(const Data& data,
+                     const ContactSet& contacts,
                      const Eigen::Ref<const Eigen::VectorXd>& integral_term,
                      const Eigen::Ref<const Eigen::VectorXd>& torque_lower,
                      const Eigen::Ref<const Eigen::VectorXd>& torque_upper);
   /// Bounds: joint accelerations within [lower, upper], ρ ≥ 0 (= 0 for disabled contacts), and
   /// the release regularisation of contacts whose activation is below 1.
-  void writeBounds(const ContactSet& contacts, const Eigen::Ref<const Eigen::VectorXd>& joint_acc_lower,
+  void writeBounds(const ContactSet& contacts,
+                   const Eigen::Ref<const Eigen::VectorXd>& joint_acc_lower,
                    const Eigen::Ref<const Eigen::VectorXd>& joint_acc_upper);
   /// Self-collision rows: A (rows × nv) α̇ ≥ lower.
   Eigen::Ref<Eigen::MatrixXd> selfCollisionMatrix();

@@ -2,9 +2,10 @@
 // What a controller may read each tick: encoders, force/torque sensors and an IMU. Never joint
 // torques: mcid targets robots without joint torque sensors.
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <vector>
 
 namespace mcid {
 
@@ -23,9 +24,9 @@ struct ImuMeasurement {
 
 /// One tick of sensor data. Sizes are fixed at construction; filling it never allocates.
 struct RobotMeasurements {
-  double time = 0.0;                ///< s
-  Eigen::VectorXd joint_position;   ///< rad or m, model joint order
-  Eigen::VectorXd joint_velocity;   ///< rad/s or m/s, model joint order
+  double time = 0.0;                        ///< s
+  Eigen::VectorXd joint_position;           ///< rad or m, model joint order
+  Eigen::VectorXd joint_velocity;           ///< rad/s or m/s, model joint order
   std::vector<WrenchMeasurement> wrenches;  ///< one per RobotConfig::force_sensors entry
   ImuMeasurement imu;
 

@@ -21,7 +21,8 @@ class SafeCommand {
 
   /// Writes the safe torques for a tick of length dt, given the measured joint velocity (which
   /// is replaced by zero where it is not finite). Allocation-free.
-  void compute(const Eigen::Ref<const Eigen::VectorXd>& joint_velocity, double dt,
+  void compute(const Eigen::Ref<const Eigen::VectorXd>& joint_velocity,
+               double dt,
                Eigen::Ref<Eigen::VectorXd> torques);
 
   /// Clamps to the effort limits; returns false (and zeroes the torques) if any is non-finite.

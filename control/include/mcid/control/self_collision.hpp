@@ -2,11 +2,13 @@
 // Self-collision avoidance between configured body pairs (section 3.3.4): each body is wrapped in
 // a capsule fitted to its collision boxes, and the distance d between a pair's capsules obeys the
 // velocity damper ḋ ≥ −ξ (d − d_s)/(d_i − d_s) once d < d_i (Kanoun et al.), written on the
-// accelerations over a horizon T: n_abᵀ (J_a − J_b) α̇ ≥ (−ξ (d − d_s)/(d_i − d_s) − ḋ)/T − n_abᵀ (J̇_a − J̇_b) α.
+// accelerations over a horizon T: n_abᵀ (J_a − J_b) α̇ ≥ (−ξ (d − d_s)/(d_i − d_s) − ḋ)/T − n_abᵀ
+// (J̇_a − J̇_b) α.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/model/data.hpp"
 #include "mcid/model/model.hpp"
@@ -25,16 +27,19 @@ struct Capsule {
 Capsule fitCapsule(const Model& model, BodyIndex body);
 
 /// Closest points between segments [p0, p1] and [q0, q1]; returns the distance.
-double closestPointsOnSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                               const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
-                               Eigen::Vector3d& on_p, Eigen::Vector3d& on_q);
+double closestPointsOnSegments(const Eigen::Vector3d& p0,
+                               const Eigen::Vector3d& p1,
+                               const Eigen::Vector3d& q0,
+                               const Eigen::Vector3d& q1,
+                               Eigen::Vector3d& on_p,
+                               Eigen::Vector3d& on_q);
 
 struct SelfCollisionParams {
   std::vector<std::pair<std::string, std::string>> pairs;  ///< body (URDF link) names
-  double influence_distance = 0.08;  ///< d_i, m
-  double safety_distance = 0.02;     ///< d_s, m
-  double damping = 1.0;              ///< ξ, m/s at d = d_i
-  double horizon = 0.02;             ///< T, s
+  double influence_distance = 0.08;                        ///< d_i, m
+  double safety_distance = 0.02;                           ///< d_s, m
+  double damping = 1.0;                                    ///< ξ, m/s at d = d_i
+  double horizon = 0.02;                                   ///< T, s
 };
 
 class SelfCollision {

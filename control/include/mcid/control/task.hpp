@@ -8,8 +8,9 @@
 // Weighting: the task contributes ½ Σ_i w m_i (A_i x − b_i)² to the cost, w the weight of
 // Table 2 and m_i the mask entry of row i; i.e. 𝒲_t = diag(√(w m)) in eq. 14.
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 namespace mcid {
 
@@ -25,7 +26,11 @@ struct PdGains {
 
 class Task {
  public:
-  Task(std::string name, TaskSpace space, int rows, int cols, double weight,
+  Task(std::string name,
+       TaskSpace space,
+       int rows,
+       int cols,
+       double weight,
        const Eigen::VectorXd& mask);
   virtual ~Task() = default;
   Task(const Task&) = delete;

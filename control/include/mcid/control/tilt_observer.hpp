@@ -27,12 +27,15 @@ class TiltObserver {
   explicit TiltObserver(const TiltObserverParams& params = {});
 
   /// Initialises from a tilt guess (e.g. the accelerometer direction at rest) and a velocity.
-  void reset(const Eigen::Vector3d& tilt, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
+  void reset(const Eigen::Vector3d& tilt,
+             const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
 
   /// One step of length dt with the gyro ω (IMU frame), the accelerometer's specific force a_m
   /// (IMU frame) and the kinematic velocity of the IMU x1 (IMU frame).
-  void update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accelerometer,
-              const Eigen::Vector3d& kinematic_velocity, double dt);
+  void update(const Eigen::Vector3d& gyro,
+              const Eigen::Vector3d& accelerometer,
+              const Eigen::Vector3d& kinematic_velocity,
+              double dt);
 
   /// x̂2: the world vertical e_z expressed in the IMU frame (unit).
   const Eigen::Vector3d& tilt() const { return x2_; }

@@ -21,7 +21,6 @@ struct TorqueLawParams {
   double rotor_inertia = 0.0;
 };
 
-
 /// Workspace and state of the torque law for one robot (nv = 6 + joints). Allocation-free per tick.
 class TorqueLaw {
  public:
@@ -44,12 +43,13 @@ class TorqueLaw {
   void computeTorques(const Eigen::Ref<const Eigen::MatrixXd>& mass_matrix,
                       const Eigen::Ref<const Eigen::VectorXd>& bias,
                       const Eigen::Ref<const Eigen::VectorXd>& contact_generalized_force,
-                      const Eigen::Ref<const Eigen::VectorXd>& reference_acceleration, double dt,
+                      const Eigen::Ref<const Eigen::VectorXd>& reference_acceleration,
+                      double dt,
                       Eigen::Ref<Eigen::VectorXd> joint_torques);
 
   const TorqueLawParams& params() const { return params_; }
   const Eigen::VectorXd& integralTerm() const { return integral_term_; }  ///< u_c (nv)
-  const Eigen::VectorXd& velocityError() const { return s_; }              ///< s (nv)
+  const Eigen::VectorXd& velocityError() const { return s_; }             ///< s (nv)
   const Eigen::VectorXd& referenceVelocity() const { return alpha_r_; }   ///< α_r (nv)
   const Eigen::VectorXd& generalizedForce() const { return u_; }          ///< u (nv)
   double antiWindupFactor() const { return epsilon_; }  ///< ε applied last tick (1: none)

@@ -8,10 +8,11 @@
 // It only orchestrates: every step is its own component. Allocation-free per tick; on a failed
 // QP or rejected sensor data it sends the safe command and logs the reason.
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/control/controller.hpp"
 #include "mcid/control/controller_params.hpp"
@@ -42,8 +43,11 @@ class WholeBodyController final : public Controller {
  public:
   /// `plan` and `centroidal` are the offline references (planning/); the plan's contacts name
   /// surfaces of `robot`. Throws InputError / ModelError naming the culprit on bad configuration.
-  WholeBodyController(const Model& model, const RobotConfig& robot, ContactPlan plan,
-                      CentroidalReference centroidal, const ControllerParams& params);
+  WholeBodyController(const Model& model,
+                      const RobotConfig& robot,
+                      ContactPlan plan,
+                      CentroidalReference centroidal,
+                      const ControllerParams& params);
   ~WholeBodyController() override;
 
   std::string_view name() const override { return "wbc"; }

@@ -14,9 +14,9 @@
 namespace mcid {
 
 struct ZmpComTaskParams {
-  double weight = 1e10;                         ///< Table 2
-  Eigen::Vector3d mask{1.0, 1.0, 0.0};          ///< Table 2: 110
-  PdGains height_gains{100.0, 20.0};            ///< PD on the CoM height
+  double weight = 1e10;                 ///< Table 2
+  Eigen::Vector3d mask{1.0, 1.0, 0.0};  ///< Table 2: 110
+  PdGains height_gains{100.0, 20.0};    ///< PD on the CoM height
 };
 
 class ZmpComTask : public Task {
@@ -25,8 +25,11 @@ class ZmpComTask : public Task {
 
   /// ω of eq. 31 per axis, the reference ZMP (eq. 34, horizontal) and the desired CoM height
   /// motion.
-  void setReference(const Eigen::Vector2d& omega, const Eigen::Vector2d& zmp_reference,
-                    double height, double height_velocity, double height_acceleration);
+  void setReference(const Eigen::Vector2d& omega,
+                    const Eigen::Vector2d& zmp_reference,
+                    double height,
+                    double height_velocity,
+                    double height_acceleration);
   /// A = J_G, b from the estimated CoM in data.
   void update(const Data& data);
 

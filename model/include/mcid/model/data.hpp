@@ -63,8 +63,8 @@ struct Data {
   // Intermediate results, per body.
   std::vector<Matrix6d> composite_inertia;   ///< Σ over the subtree of body_inertia
   std::vector<Matrix6d> composite_coriolis;  ///< Σ over the subtree of (V_b ×*) I_b
-  std::vector<Vector6d> body_force;          ///< computeBias: Newton–Euler forces, then subtree sums
-  std::vector<Vector6d> subtree_weight;      ///< computeGravity: weight of each subtree at the origin
+  std::vector<Vector6d> body_force;      ///< computeBias: Newton–Euler forces, then subtree sums
+  std::vector<Vector6d> subtree_weight;  ///< computeGravity: weight of each subtree at the origin
 };
 
 }  // namespace mcid

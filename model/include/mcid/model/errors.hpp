@@ -46,13 +46,13 @@ std::string concat(Parts&&... parts) {
 }  // namespace mcid
 
 /// Throws `ExceptionType` with the streamed message parts unless `cond` holds (user input checks).
-#define MCID_THROW_UNLESS(cond, ExceptionType, ...) \
-  do {                                              \
+#define MCID_THROW_UNLESS(cond, ExceptionType, ...)                        \
+  do {                                                                     \
     if (!(cond)) throw ExceptionType(::mcid::detail::concat(__VA_ARGS__)); \
   } while (false)
 
 /// Size check at an API boundary: "<what>: expected size N, got M".
-#define MCID_CHECK_SIZE(what, actual, expected)                                             \
+#define MCID_CHECK_SIZE(what, actual, expected)                                                   \
   MCID_THROW_UNLESS(static_cast<long>(actual) == static_cast<long>(expected), ::mcid::InputError, \
-                    what, ": expected size ", static_cast<long>(expected), ", got ",           \
+                    what, ": expected size ", static_cast<long>(expected), ", got ",              \
                     static_cast<long>(actual))

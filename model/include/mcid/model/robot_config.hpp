@@ -3,10 +3,11 @@
 // controller (control/): contact surfaces, force/torque sensors, IMU and default posture.
 // Plain data; read from config/robots/<robot>.yaml by mcid::config::loadRobotConfig.
 
-#include <Eigen/Core>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace mcid {
 
@@ -18,7 +19,7 @@ struct ContactSurfaceConfig {
   std::string name;   ///< e.g. "left_sole"
   std::string frame;  ///< model frame, e.g. "left_sole_link"
   std::vector<Eigen::Vector2d> vertices;
-  double friction = 0.7;  ///< Coulomb coefficient mu used for the friction pyramid
+  double friction = 0.7;    ///< Coulomb coefficient mu used for the friction pyramid
   Kind kind = Kind::kFoot;  ///< which of the controller's foot or hand parameters apply
 };
 

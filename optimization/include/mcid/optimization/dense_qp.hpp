@@ -3,9 +3,10 @@
 //   min ½ xᵀHx + gᵀx  s.t.  A_eq x = b_eq,  lb_A ≤ A x ≤ ub_A,  lb ≤ x ≤ ub.
 // An infinite bound (±infinity) means "no bound". Sizes are fixed by the solver's setup().
 
-#include <Eigen/Core>
 #include <limits>
 #include <string>
+
+#include <Eigen/Core>
 
 namespace mcid {
 

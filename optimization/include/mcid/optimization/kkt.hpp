@@ -16,7 +16,8 @@
 namespace mcid {
 
 /// Allocation-free.
-KktResiduals computeKktResiduals(const DenseQp& qp, const Eigen::Ref<const Eigen::VectorXd>& x,
+KktResiduals computeKktResiduals(const DenseQp& qp,
+                                 const Eigen::Ref<const Eigen::VectorXd>& x,
                                  const Eigen::Ref<const Eigen::VectorXd>& y_eq,
                                  const Eigen::Ref<const Eigen::VectorXd>& y_A,
                                  const Eigen::Ref<const Eigen::VectorXd>& y_bounds);

@@ -17,18 +17,21 @@ struct QpBenchRow {
   double median_us = 0.0;
   double p99_us = 0.0;
   int ticks = 0;
-  int failures = 0;    ///< solves whose status was not `solved`
+  int failures = 0;  ///< solves whose status was not `solved`
 };
 
 struct QpBenchOptions {
-  int ticks = 400;        ///< timed ticks per in-house row (after 20 warm-up ticks)
-  int ipopt_ticks = 25;   ///< timed ticks per Ipopt row (at most `ticks`)
+  int ticks = 400;       ///< timed ticks per in-house row (after 20 warm-up ticks)
+  int ipopt_ticks = 25;  ///< timed ticks per Ipopt row (at most `ticks`)
   unsigned seed = 1;
 };
 
 /// Times `solver` (already set up for `seq`) on `ticks` consecutive ticks; returns µs per solve.
-std::vector<double> timeSolves(QpSolver& solver, ControllerQpSequence& seq, WarmStart warm,
-                               int ticks, int* failures = nullptr);
+std::vector<double> timeSolves(QpSolver& solver,
+                               ControllerQpSequence& seq,
+                               WarmStart warm,
+                               int ticks,
+                               int* failures = nullptr);
 /// Times one dense LLT of H per tick (the floor of any method that factorises H).
 std::vector<double> timeDenseFloor(ControllerQpSequence& seq, int ticks);
 

@@ -4,9 +4,10 @@
 // of columns (a task touches only α̇ columns, or only the ρ columns of its contacts). Built once;
 // QpProblem then holds the values, rewritten in place every tick.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/optimization/qp_structure.hpp"
 
@@ -26,9 +27,11 @@ class QpPattern {
   /// Each returns the block's id within its kind. Throws InputError naming the block on empty
   /// or out-of-range, unsorted or repeated columns.
   Eigen::Index addTask(std::string name, Eigen::Index rows, std::vector<Eigen::Index> columns);
-  Eigen::Index addEqualities(std::string name, Eigen::Index rows,
+  Eigen::Index addEqualities(std::string name,
+                             Eigen::Index rows,
                              std::vector<Eigen::Index> columns);
-  Eigen::Index addInequalities(std::string name, Eigen::Index rows,
+  Eigen::Index addInequalities(std::string name,
+                               Eigen::Index rows,
                                std::vector<Eigen::Index> columns);
 
   /// {first, first + 1, ..., first + count − 1}
@@ -46,8 +49,12 @@ class QpPattern {
   QpStructure structure() const;
 
  private:
-  Eigen::Index add(std::vector<QpBlock>& blocks, Eigen::Index& total, const char* kind,
-                   std::string name, Eigen::Index rows, std::vector<Eigen::Index> columns);
+  Eigen::Index add(std::vector<QpBlock>& blocks,
+                   Eigen::Index& total,
+                   const char* kind,
+                   std::string name,
+                   Eigen::Index rows,
+                   std::vector<Eigen::Index> columns);
 
   Eigen::Index n_;
   Eigen::Index task_rows_ = 0, eq_rows_ = 0, in_rows_ = 0;

@@ -5,8 +5,9 @@
 // residual. Every accessor is a view into storage sized once; form() writes the dense QP
 // H = Σ AᵀW²A + γI, g = −Σ AᵀW²b and the constraint rows without allocating.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/optimization/dense_qp.hpp"
 #include "mcid/optimization/qp_pattern.hpp"

@@ -3,9 +3,10 @@
 // (robot config) placed by forward kinematics, ratios shared equally, the CoM height of that
 // configuration. Used for standing scenarios, benchmarks and tests.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/model/model.hpp"
 #include "mcid/model/robot_config.hpp"
@@ -16,8 +17,11 @@ namespace mcid {
 /// One phase of `duration` s with `surfaces` (robot config names) where q puts them, with the
 /// given ratios σ (one per surface; empty: shared equally). Throws InputError naming an unknown
 /// surface or inconsistent ratios.
-ContactPlan holdPlan(const Model& model, const RobotConfig& robot, const Eigen::VectorXd& q,
-                     const std::vector<std::string>& surfaces, double duration,
+ContactPlan holdPlan(const Model& model,
+                     const RobotConfig& robot,
+                     const Eigen::VectorXd& q,
+                     const std::vector<std::string>& surfaces,
+                     double duration,
                      const std::vector<Eigen::Vector3d>& ratios = {});
 
 /// q with the base at robot.default_base_height and the default posture.

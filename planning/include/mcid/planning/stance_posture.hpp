@@ -1,11 +1,13 @@
 #pragma once
 // A whole-body posture that puts chosen surface frames at given poses (e.g. soles on the floor and
 // palms on slanted plates), close to a reference posture and within the joint limits: damped
-// least squares on the frame pose errors with the base free, the posture pull in their null space. Offline (scenario set-up, benchmarks).
+// least squares on the frame pose errors with the base free, the posture pull in their null space.
+// Offline (scenario set-up, benchmarks).
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "mcid/model/model.hpp"
 #include "mcid/model/spatial.hpp"
@@ -19,12 +21,12 @@ struct PostureTarget {
 
 struct StancePostureSettings {
   int max_iterations = 200;
-  double tolerance = 1e-6;        ///< m and rad on the worst pose error
-  double damping = 1e-6;          ///< λ² of the damped least-squares step
-  double posture_weight = 0.1;    ///< fraction of the way back to the reference posture per
-                                  ///< step, in the null space of the pose errors
-  int restarts = 20;              ///< seeded restarts when a local minimum stops the descent
-  double restart_spread = 0.8;    ///< rad: joint perturbation of a restart
+  double tolerance = 1e-6;      ///< m and rad on the worst pose error
+  double damping = 1e-6;        ///< λ² of the damped least-squares step
+  double posture_weight = 0.1;  ///< fraction of the way back to the reference posture per
+                                ///< step, in the null space of the pose errors
+  int restarts = 20;            ///< seeded restarts when a local minimum stops the descent
+  double restart_spread = 0.8;  ///< rad: joint perturbation of a restart
   unsigned seed = 1;
 };
 
@@ -37,7 +39,8 @@ struct StancePostureResult {
 
 /// Starts from `q_reference` (also the posture the joints are pulled to). Throws InputError on a
 /// bad q_reference; a target it cannot reach is reported through `converged`/`max_error`.
-StancePostureResult solveStancePosture(const Model& model, const Eigen::VectorXd& q_reference,
+StancePostureResult solveStancePosture(const Model& model,
+                                       const Eigen::VectorXd& q_reference,
                                        const std::vector<PostureTarget>& targets,
                                        const StancePostureSettings& settings = {});
 
