@@ -6,6 +6,7 @@ mcid_add_module(config
     src/robot_config_loader.cpp
     src/plan_loader.cpp
     src/stance_loader.cpp
+    src/robot_stance_loader.cpp
     src/controller_params_loader.cpp
   PUBLIC_DEPS ${mcid_umbrella_deps}
   PRIVATE_DEPS PkgConfig::YAMLCPP)

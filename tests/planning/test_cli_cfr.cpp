@@ -88,4 +88,70 @@ TEST(CliCfr, ImpossibleStanceExitsWithOne) {
   EXPECT_NE(r.err.find("region is empty"), std::string::npos) << r.err;
 }
 
+// The robot-posture form: TALOS's own surfaces where its posture puts them, with the joint-torque
+// rows of that posture. Asking for less of every joint's torque can only shrink the region, and
+// at a small enough share it cuts into the hull of the soles, then empties it.
+TEST(CliCfr, RobotStanceTorqueLimitsShrinkTheRegion) {
+  const auto area = [](const std::string& file) {
+    const CliResult r = runMcid("cfr " + file + " --json");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out)["area"].get<double>() : -1.0;
+  };
+  const std::string robot = shipped("robots/talos.yaml");
+  const auto feet = [&](const std::string& extra) {
+    return "robot: " + robot + "\ncontacts: [{surface: left_sole}, {surface: right_sole}]\n" +
+           extra;
+  };
+  const double full = area(shipped("stances/talos_two_feet.yaml"));
+  EXPECT_NEAR(full, 0.2 * 0.27, 2e-3);  // the soles' hull: the rated torques do not bind
+  const double none = area(writeTempFile("free.yaml", feet("torque_limits: false\n")));
+  EXPECT_NEAR(none, full, 1e-6);
+  const double quarter = area(writeTempFile("quarter.yaml", feet("effort_fraction: 0.25\n")));
+  EXPECT_GT(quarter, 0.0);
+  EXPECT_LT(quarter, 0.9 * full);
+  const CliResult weak =
+      runMcid("cfr " + writeTempFile("tenth.yaml", feet("effort_fraction: 0.1\n")));
+  EXPECT_EQ(weak.exit_code, 1);  // 10 % of the knee torque cannot carry TALOS anywhere
+  EXPECT_NE(weak.err.find("region is empty"), std::string::npos) << weak.err;
+
+  const double plates = area(shipped("stances/talos_plates.yaml"));
+  const std::string plates_free =
+      writeTempFile("plates_free.yaml",
+                    "robot: " + robot +
+                        "\ncontacts:\n  - {surface: left_sole}\n  - {surface: right_sole}\n"
+                        "  - {surface: left_palm, position: [0.45, 0.25, 1.25], rpy: [0, "
+                        "-0.785398163397, 0]}\n  - {surface: right_palm, position: [0.45, "
+                        "-0.25, 1.25], rpy: [0, -0.785398163397, 0]}\ntorque_limits: false\n");
+  const double free = area(plates_free);
+  EXPECT_GT(plates, full);         // the palms widen it even with the arms' torque limits
+  EXPECT_LT(plates, 0.95 * free);  // and those limits bind
+}
+
+TEST(CliCfr, RobotStanceBadInputNamesTheKey) {
+  const std::string robot = shipped("robots/talos.yaml");
+  CliResult r =
+      runMcid("cfr " +
+              writeTempFile("unknown.yaml", "robot: " + robot + "\ncontacts: [{surface: tail}]\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("contacts[0].surface: unknown surface 'tail'"), std::string::npos) << r.err;
+  r = runMcid("cfr " + writeTempFile("far.yaml", "robot: " + robot +
+                                                     "\ncontacts: [{surface: left_sole}, {surface: "
+                                                     "right_palm, position: [3, 0, 1]}]\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("contacts: the robot cannot reach these contact poses"), std::string::npos)
+      << r.err;
+  r = runMcid("cfr " + writeTempFile("frac.yaml", "robot: " + robot +
+                                                      "\ncontacts: [{surface: left_sole}]\n"
+                                                      "effort_fraction: 0\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("effort_fraction: effort_fraction must be in (0, 1]"), std::string::npos)
+      << r.err;
+  r = runMcid("cfr " + writeTempFile("norobot.yaml",
+                                     "robot: /nonexistent/robot.yaml\n"
+                                     "contacts: [{surface: left_sole}]\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/robot.yaml"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 }  // namespace mcid::test

@@ -1,11 +1,13 @@
 #include "mcid/config/stance_loader.hpp"
 
 #include "planning_yaml.hpp"
+#include "robot_stance_loader.hpp"
 
 namespace mcid::config {
 
 StaticStance loadStance(const std::string& yaml_path) {
   const YamlNode root = YamlNode::loadFile(yaml_path);
+  if (root.has("robot")) return loadRobotStance(root, yaml_path);
   root.allowOnly({"mass", "gravity", "contacts"});
   StaticStance stance;
   stance.mass = root["mass"].asDouble();
