@@ -57,7 +57,7 @@ std::unique_ptr<Controller> makeWholeBodyController(const Scenario& s, const Mod
   ContactPlan plan =
       c.plan_file.empty()
           ? holdPlan(model, s.robot, initialConfiguration(model, s.robot, s.initial_state),
-                     c.support_surfaces, s.duration + 1.0)
+                     c.support_surfaces, s.duration + 1.0, c.ratios)
           : config::loadContactPlan(c.plan_file);
   ComTrajectoryReport report;
   CentroidalReference centroidal = optimizeComTrajectory(plan, {}, &report);

@@ -3,7 +3,11 @@
 #include <cmath>
 
 #include "mcid/model/configuration.hpp"
+#include "mcid/model/data.hpp"
 #include "mcid/model/errors.hpp"
+#include "mcid/model/frames.hpp"
+#include "mcid/model/kinematics.hpp"
+#include "mcid/planning/stance_posture.hpp"
 
 namespace mcid {
 
@@ -34,7 +38,33 @@ Eigen::VectorXd initialConfiguration(const Model& model,
     const Eigen::Quaterniond yaw(Eigen::AngleAxisd(initial.yaw, Eigen::Vector3d::UnitZ()));
     q.segment<4>(3) << yaw.x(), yaw.y(), yaw.z(), yaw.w();
   }
-  return q;
+  if (initial.surface_poses.empty()) return q;
+  auto frameOfSurface = [&](const std::string& name) {
+    const int i = robot.surfaceIndex(name);
+    MCID_THROW_UNLESS(i >= 0, ModelError, "initial_state.surface_poses: unknown surface '", name,
+                      "'");
+    return model.frameIndex(robot.surfaces[static_cast<std::size_t>(i)].frame);
+  };
+  Data data(model);
+  forwardKinematics(model, data, q);
+  std::vector<PostureTarget> targets;
+  for (const auto& s : robot.surfaces) {
+    if (s.kind != ContactSurfaceConfig::Kind::kFoot) continue;
+    bool posed = false;
+    for (const auto& p : initial.surface_poses) posed = posed || p.surface == s.name;
+    const FrameIndex f = model.frameIndex(s.frame);
+    if (!posed) targets.push_back({f, framePose(model, data, f)});
+  }
+  for (const auto& p : initial.surface_poses)
+    targets.push_back({frameOfSurface(p.surface), Transform{p.rotation, p.position}});
+  StancePostureSettings settings;
+  settings.tolerance = 1e-5;  // 10 µm: far below the soles' and palms' compliance
+  const StancePostureResult posture =
+      solveStancePosture(model, q, targets, settings, initial.com_xy);
+  MCID_THROW_UNLESS(posture.converged, InputError,
+                    "initial_state.surface_poses: out of reach (worst pose error ",
+                    posture.max_error, ")");
+  return posture.q;
 }
 
 }  // namespace mcid

@@ -120,6 +120,8 @@ struct WholeBodyController::Impl {
   Eigen::VectorXd tau_lo, tau_hi, acc_lo, acc_hi, posture_target, zeros_j;
 
   double last_time = 0.0, base_height0 = 0.0, com_height0 = 0.0;
+  /// Base and chest orientation in the yaw-aligned frame: identity (upright) or the start lean.
+  Eigen::Matrix3d base_lean = Eigen::Matrix3d::Identity(), chest_lean = Eigen::Matrix3d::Identity();
   bool started = false;
   SafetyReason safety = SafetyReason::kNone;
   MeasurementFault fault = MeasurementFault::kNone;
@@ -307,13 +309,13 @@ void WholeBodyController::Impl::updateTasks(double dt) {
   FrameTarget base_target;
   base_target.pose.translation = q.head<3>();
   base_target.pose.translation.z() = base_height0 + (cs.com.z() - com_height0);
-  base_target.pose.rotation = R_yaw;
+  base_target.pose.rotation = R_yaw * base_lean;
   base_target.velocity[2] = cs.com_velocity.z();
   base_target.acceleration[2] = cs.com_acceleration.z();
   base_task.setTarget(base_target);
   base_task.update(*data);
   FrameTarget chest_target;
-  chest_target.pose.rotation = R_yaw;
+  chest_target.pose.rotation = R_yaw * chest_lean;
   chest_task.setTarget(chest_target);
   chest_task.update(*data);
 
@@ -443,6 +445,11 @@ void WholeBodyController::start(const RobotMeasurements& m) {
           .toRotationMatrix();
   const Transform X_WB{R_yaw, s.estimator.configuration().head<3>()};
   for (auto& e : s.effectors) e.hold_in_base = X_WB.inverse() * s.data->frames[e.slot].pose;
+  // data.frames slots 0 and 1 are the base and the chest (see the constructor).
+  if (s.params.base_lean_from_start)
+    s.base_lean = R_yaw.transpose() * s.data->frames[0].pose.rotation;
+  if (s.params.chest_lean_from_start)
+    s.chest_lean = R_yaw.transpose() * s.data->frames[1].pose.rotation;
   if (s.params.posture_from_start) {
     s.posture_target = m.joint_position;
     s.posture.setTarget(s.posture_target, s.zeros_j, s.zeros_j);

@@ -1,10 +1,12 @@
 #include "mcid/planning/stance_posture.hpp"
 
+#include <limits>
 #include <random>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include "mcid/model/com.hpp"
 #include "mcid/model/configuration.hpp"
 #include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
@@ -19,14 +21,17 @@ StancePostureResult descend(const Model& model,
                             const Eigen::VectorXd& q_reference,
                             const Eigen::VectorXd& q_start,
                             const std::vector<PostureTarget>& targets,
-                            const StancePostureSettings& settings) {
+                            const StancePostureSettings& settings,
+                            const std::optional<Eigen::Vector2d>& com_xy) {
   const int nv = model.nv(), nj = model.jointCount();
-  const int rows = 6 * static_cast<int>(targets.size());
+  const int frame_rows = 6 * static_cast<int>(targets.size());
+  const int rows = frame_rows + (com_xy ? 2 : 0);
   Data data(model);
   StancePostureResult result;
   result.q = q_start;
   Eigen::MatrixXd J(rows, nv), Jf(6, nv);
   Eigen::VectorXd e(rows);
+  double last_step = std::numeric_limits<double>::infinity();
   for (result.iterations = 0; result.iterations < settings.max_iterations; ++result.iterations) {
     forwardKinematics(model, data, result.q);
     for (std::size_t k = 0; k < targets.size(); ++k) {
@@ -37,11 +42,17 @@ StancePostureResult descend(const Model& model,
       frameJacobian(model, data, targets[k].frame, Jf);
       J.middleRows(6 * static_cast<int>(k), 6) = Jf;
     }
-    result.max_error = rows > 0 ? e.cwiseAbs().maxCoeff() : 0.0;
-    if (result.max_error < settings.tolerance) {
-      result.converged = true;
-      break;
+    if (com_xy) {
+      computeCenterOfMass(model, data);
+      computeComJacobian(model, data);
+      e.tail<2>() = *com_xy - data.com_position.head<2>();
+      J.bottomRows<2>() = data.J_com.topRows<2>();
     }
+    result.max_error = rows > 0 ? e.cwiseAbs().maxCoeff() : 0.0;
+    result.converged = result.max_error < settings.tolerance;
+    // Done when the poses are reached and the pull towards the reference posture has settled
+    // too (stopping at the first pose match would leave the base tilted wherever it was then).
+    if (result.converged && last_step < settings.tolerance) break;
     // Damped least squares on the pose errors, with the pull towards the reference posture in
     // the task's null space (so it never trades pose accuracy), over the degrees of freedom not
     // pressed against a joint limit.
@@ -72,6 +83,7 @@ StancePostureResult descend(const Model& model,
     }
     // Trust region: no component of the step beyond 0.2 (m or rad).
     const double scale = std::min(1.0, 0.2 / std::max(1e-12, delta.cwiseAbs().maxCoeff()));
+    last_step = scale * delta.cwiseAbs().maxCoeff();
     integrate(model, result.q, scale * delta, 1.0, result.q);
     for (int j = 0; j < nj; ++j)
       result.q[7 + j] = std::clamp(result.q[7 + j], model.lowerPositionLimits()[j],
@@ -85,20 +97,21 @@ StancePostureResult descend(const Model& model,
 StancePostureResult solveStancePosture(const Model& model,
                                        const Eigen::VectorXd& q_reference,
                                        const std::vector<PostureTarget>& targets,
-                                       const StancePostureSettings& settings) {
+                                       const StancePostureSettings& settings,
+                                       const std::optional<Eigen::Vector2d>& com_xy) {
   checkConfiguration(model, q_reference, "stance posture: q_reference");
   MCID_THROW_UNLESS(model.hasFloatingBase(), InputError, "stance posture: needs a floating base");
   // Joint limits make local minima: restart from seeded perturbations of the reference posture
   // and keep the best.
   std::mt19937 rng(settings.seed);
   std::uniform_real_distribution<double> perturb(-settings.restart_spread, settings.restart_spread);
-  StancePostureResult best = descend(model, q_reference, q_reference, targets, settings);
+  StancePostureResult best = descend(model, q_reference, q_reference, targets, settings, com_xy);
   for (int r = 0; r < settings.restarts && !best.converged; ++r) {
     Eigen::VectorXd start = q_reference;
     for (int j = 0; j < model.jointCount(); ++j)
       start[7 + j] = std::clamp(start[7 + j] + perturb(rng), model.lowerPositionLimits()[j],
                                 model.upperPositionLimits()[j]);
-    StancePostureResult trial = descend(model, q_reference, start, targets, settings);
+    StancePostureResult trial = descend(model, q_reference, start, targets, settings, com_xy);
     if (trial.max_error < best.max_error) best = std::move(trial);
   }
   return best;

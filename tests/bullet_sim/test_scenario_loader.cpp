@@ -1,5 +1,6 @@
 // Scenario and plant configuration files: the shipped ones load with the documented values; bad
 // files fail with the file and key path of the culprit.
+#include <cmath>
 #include <filesystem>
 
 #include "cli_runner.hpp"
@@ -103,6 +104,21 @@ TEST(ScenarioLoader, BadFilesNameTheKeyPath) {
        "sensors.noise.gyro_std: expected a number >= 0"},
       {base + "self_collision_pairs: [[a]]\n", "self_collision_pairs[0]: expected a pair"},
       {base + "seed: 1.5\n", "seed: expected an integer"},
+      {base + "initial_state: {surface_poses: [{surface: tail, position: [0, 0, 1]}]}\n",
+       "initial_state.surface_poses[0].surface: unknown contact surface 'tail'"},
+      {base + "initial_state: {surface_poses: [{surface: left_palm}]}\n",
+       "initial_state.surface_poses[0].position: missing required key"},
+      {base + "initial_state: {com_xy: [0, 0]}\n",
+       "initial_state.com_xy: com_xy needs surface_poses"},
+      {"robot: " + config::defaultRobotConfigPath() +
+           "\ncontroller: {type: wbc, ratios: [[0.5, 0.5, 0.5]]}\n",
+       "controller.ratios: expected one [sx, sy, sz] per support surface (2)"},
+      {"robot: " + config::defaultRobotConfigPath() +
+           "\ncontroller: {type: wbc, ratios: [[0.5, 0.5, 0.6], [0.5, 0.5, 0.5]]}\n",
+       "controller.ratios: ratios must sum to 1 along each axis"},
+      {"robot: " + config::defaultRobotConfigPath() +
+           "\ncontroller: {type: wbc, params: {tasks: {base: {orientation: tilted}}}}\n",
+       "controller.params.tasks.base.orientation: expected 'upright' or 'start', got 'tilted'"},
   };
   for (const auto& c : cases) {
     const std::string message = errorOf(c.yaml);
@@ -110,6 +126,24 @@ TEST(ScenarioLoader, BadFilesNameTheKeyPath) {
         << "expected '" << c.expected << "' in '" << message << "'";
     EXPECT_NE(message.find("scenario.yaml"), std::string::npos) << message;  // names the file
   }
+}
+
+// Section 5.2's stance: the palms' poses and the CoM for the IK, the hold plan's ratios, the lean.
+TEST(ScenarioLoader, MultiContactStanceHasItsStartAndRatios) {
+  const Scenario s = config::loadScenario(scenarioDir() + "/stand_multi_contact.yaml");
+  ASSERT_EQ(s.initial_state.surface_poses.size(), 2u);
+  EXPECT_EQ(s.initial_state.surface_poses[0].surface, "left_palm");
+  EXPECT_NEAR(s.initial_state.surface_poses[1].position.y(), -0.25, 1e-12);
+  // rpy (0, -45°, 0): the palm normal (z) is (−sin 45°, 0, cos 45°), into the hand.
+  const Eigen::Vector3d n = s.initial_state.surface_poses[0].rotation.col(2);
+  EXPECT_NEAR(n.x(), -std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(n.z(), std::sqrt(0.5), 1e-9);
+  ASSERT_TRUE(s.initial_state.com_xy.has_value());
+  ASSERT_EQ(s.controller.ratios.size(), 4u);
+  EXPECT_NEAR(s.controller.ratios[2].z(), 0.1, 1e-12);
+  EXPECT_TRUE(s.controller.wbc.base_lean_from_start);
+  EXPECT_TRUE(s.controller.wbc.chest_lean_from_start);
+  EXPECT_EQ(s.controller.wbc.preset, "multi_contact");
 }
 
 TEST(ScenarioLoader, OverridesOfUnknownKeysAreErrors) {

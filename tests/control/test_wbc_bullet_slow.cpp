@@ -1,6 +1,7 @@
 // Closed-loop scenarios of the whole-body controller in Bullet (label slow): standing 20 s and
 // rejecting pushes at the waist, shifting the weight by the ratios, the 11-step walk with and
-// without a sideways push mid-walk. Each assertion is what the scenario promises its user.
+// without a sideways push mid-walk, and section 5.2's quadruple-support stance with the palms on
+// 45° plates. Each assertion is what the scenario promises its user.
 #include "scenario_runs.hpp"
 #include <gtest/gtest.h>
 
@@ -72,6 +73,36 @@ TEST(WbcBulletSlow, WalksThroughASidewaysPushMidWalk) {
                                         std::string("--push base_link,6,0.1,") + force);
     EXPECT_EQ(run.exit_code, 0) << force << ": " << run.output;
     EXPECT_EQ(run.summary["fell"], false) << force;
+  }
+}
+
+TEST(WbcBulletSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {
+  const ScenarioRun run = runScenario("stand_multi_contact.yaml", "stand_multi_contact");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.metric("qp_failures"), 0.0);
+  EXPECT_LE(run.metric("max_base_drift"), 0.02);
+  // Each palm carries its ratio (σ_z = 0.1) of the weight, measured by its wrist F/T sensor.
+  const RunLog log = run.log();
+  for (const std::string palm : {"left_palm", "right_palm"}) {
+    const auto& measured = log[palm + "_ratio_meas_z"];
+    const auto& contact = log["contact_" + palm];
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = log.rows() / 2; i < log.rows(); ++i, ++n) {
+      EXPECT_EQ(contact[i], 1.0) << palm << " left its plate at tick " << i;
+      sum += measured[i];
+    }
+    EXPECT_NEAR(sum / n, 0.1, 0.03) << palm;
+  }
+}
+
+TEST(WbcBulletSlow, QuadrupleSupportSurvivesPushesAtTheWaist) {
+  for (const char* force : {"0,150,0", "0,-150,0", "150,0,0", "-150,0,0"}) {
+    const ScenarioRun run =
+        runScenario("stand_multi_contact.yaml", std::string("mc_push_") + force,
+                    std::string("--duration 8 --push base_link,4,0.1,") + force);
+    EXPECT_EQ(run.summary["fell"], false) << force << ": " << run.output;
+    EXPECT_LE(run.metric("max_base_drift"), 0.05) << force;
   }
 }
 

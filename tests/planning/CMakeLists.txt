@@ -10,3 +10,4 @@ mcid_add_test(test_planning_loaders SOURCES test_planning_loaders.cpp LIBS mcid:
 mcid_add_test(test_cli_cfr SOURCES test_cli_cfr.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)
 mcid_add_test(test_torque_limited_region SOURCES test_torque_limited_region.cpp
               LIBS mcid::planning mcid::config mcid_deps::glpk)
+mcid_add_test(test_stance_posture SOURCES test_stance_posture.cpp LIBS mcid::planning mcid::config)

@@ -35,9 +35,9 @@ void readMask(const YamlNode& n, Eigen::Matrix<double, N, 1>& mask) {
 
 void readFrameTask(const YamlNode& n, FrameTaskParams& p, bool allow_frame = false) {
   if (allow_frame)
-    n.allowOnly({"kp", "kd", "weight", "mask", "frame"});
+    n.allowOnly({"kp", "kd", "weight", "mask", "frame", "orientation"});
   else
-    n.allowOnly({"kp", "kd", "weight", "mask"});
+    n.allowOnly({"kp", "kd", "weight", "mask", "orientation"});
   p.gains.kp = n.getDouble("kp", p.gains.kp);
   p.gains.kd = n.getDouble("kd", p.gains.kd);
   p.weight = readWeight(n, p.weight);
@@ -85,10 +85,21 @@ void readTasks(const YamlNode& n, ControllerParams& p) {
     p.posture.gains.kd = t.getDouble("kd", p.posture.gains.kd);
     p.posture.weight = readWeight(t, p.posture.weight);
   }
-  if (n.has("base")) readFrameTask(n["base"], p.base);
+  // orientation: upright (the plan's yaw) or start (the lean measured at start).
+  auto readLean = [](const YamlNode& t, bool& from_start) {
+    const std::string o = t.getString("orientation", from_start ? "start" : "upright");
+    if (o != "start" && o != "upright")
+      t["orientation"].fail("expected 'upright' or 'start', got '" + o + "'");
+    from_start = o == "start";
+  };
+  if (n.has("base")) {
+    readFrameTask(n["base"], p.base);
+    readLean(n["base"], p.base_lean_from_start);
+  }
   if (n.has("chest")) {
     readFrameTask(n["chest"], p.chest, true);
     p.chest_frame = n["chest"].getString("frame", p.chest_frame);
+    readLean(n["chest"], p.chest_lean_from_start);
   }
   if (n.has("feet")) readContactLink(n["feet"], p.feet);
   if (n.has("hands")) readContactLink(n["hands"], p.hands);

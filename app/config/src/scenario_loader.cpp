@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "controller_params_reader.hpp"
+#include "planning_yaml.hpp"
 #include "plant_config_reader.hpp"
 #include "yaml_node.hpp"
 
@@ -175,7 +176,7 @@ void readWbcController(const YamlNode& n,
                        const RobotConfig& robot,
                        ControllerConfig& c,
                        const std::vector<std::string>& param_overrides) {
-  n.allowOnly({"type", "preset", "params", "plan", "support_surfaces"});
+  n.allowOnly({"type", "preset", "params", "plan", "support_surfaces", "ratios"});
   const std::string preset = n.getString("preset", "bipedal");
   std::string preset_path = controllerPresetPath(preset);
   if (!std::filesystem::exists(preset_path)) preset_path = resolveRelativeTo(preset, n.file());
@@ -205,6 +206,22 @@ void readWbcController(const YamlNode& n,
       const std::string name = s.at(i).asString();
       if (robot.surfaceIndex(name) < 0) s.at(i).fail("unknown contact surface '" + name + "'");
       c.support_surfaces.push_back(name);
+    }
+  }
+  if (n.has("ratios")) {
+    const YamlNode r = n["ratios"];
+    if (plan != "hold") r.fail("ratios apply to the hold plan only");
+    if (!r.isSequence() || r.size() != c.support_surfaces.size())
+      r.fail("expected one [sx, sy, sz] per support surface (" +
+             std::to_string(c.support_surfaces.size()) + ")");
+    for (std::size_t i = 0; i < r.size(); ++i) c.ratios.emplace_back(r.at(i).asVector(3));
+    for (int axis = 0; axis < 3; ++axis) {
+      double sum = 0.0;
+      for (const auto& v : c.ratios) {
+        if (v[axis] < 0.0) r.fail("ratios must be >= 0");
+        sum += v[axis];
+      }
+      if (std::abs(sum - 1.0) > 1e-9) r.fail("ratios must sum to 1 along each axis");
     }
   }
 }
@@ -244,12 +261,32 @@ ControllerConfig readController(const YamlNode& n,
 
 // --- the rest ------------------------------------------------------------------------------------
 
-void readInitialState(const YamlNode& n, InitialState& s) {
-  n.allowOnly({"base_height", "base_xy", "yaw_deg", "posture"});
+void readInitialState(const YamlNode& n, const RobotConfig& robot, InitialState& s) {
+  n.allowOnly({"base_height", "base_xy", "yaw_deg", "posture", "surface_poses", "com_xy"});
   if (n.has("base_height")) s.base_height = positive(n, "base_height", 1.0);
   if (n.has("base_xy")) s.base_xy = n["base_xy"].asVector(2);
   s.yaw = n.getDouble("yaw_deg", 0.0) * kDegree;
   if (n.has("posture")) readPosture(n["posture"], s.posture);
+  if (n.has("surface_poses")) {
+    const YamlNode poses = n["surface_poses"];
+    if (!poses.isSequence()) poses.fail("expected a sequence of {surface, position, rpy}");
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const YamlNode p = poses.at(i);
+      p.allowOnly({"surface", "position", "rpy"});
+      SurfacePose sp;
+      sp.surface = p["surface"].asString();
+      if (robot.surfaceIndex(sp.surface) < 0)
+        p["surface"].fail("unknown contact surface '" + sp.surface + "'");
+      sp.position = p["position"].asVector(3);
+      sp.rotation = readRpy(p);
+      s.surface_poses.push_back(sp);
+    }
+  }
+  if (n.has("com_xy")) {
+    if (s.surface_poses.empty())
+      n["com_xy"].fail("com_xy needs surface_poses (it is an IK target)");
+    s.com_xy = n["com_xy"].asVector(2);
+  }
 }
 
 Disturbance readDisturbance(const YamlNode& n) {
@@ -330,7 +367,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     if (seed < 0) root["seed"].fail("expected an integer >= 0");
     s.seed = static_cast<std::uint64_t>(seed);
   }
-  if (root.has("initial_state")) readInitialState(root["initial_state"], s.initial_state);
+  if (root.has("initial_state")) readInitialState(root["initial_state"], s.robot, s.initial_state);
   if (root.has("disturbances")) {
     const YamlNode d = root["disturbances"];
     if (!d.isSequence() && !d.isNull()) d.fail("expected a sequence of disturbances");

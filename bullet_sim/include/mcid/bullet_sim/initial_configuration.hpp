@@ -8,7 +8,9 @@
 namespace mcid {
 
 /// q of the start: the robot's default posture with the scenario's overrides, the base frame at
-/// (x, y, height) rotated by yaw. Throws ModelError naming an unknown joint.
+/// (x, y, height) rotated by yaw; then, if the scenario gives surface poses, the posture the stance
+/// IK finds to reach them with the soles held in place. Throws ModelError naming an unknown joint
+/// or surface, InputError when the poses are out of reach.
 Eigen::VectorXd initialConfiguration(const Model& model,
                                      const RobotConfig& robot,
                                      const InitialState& initial);

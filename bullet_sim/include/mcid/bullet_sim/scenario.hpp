@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,15 @@ struct ControllerConfig {
   ControllerParams wbc;
   std::string plan_file;                      ///< absolute; empty: hold plan
   std::vector<std::string> support_surfaces;  ///< for the hold plan
+  /// Hold plan: σ per support surface (eq. 10), in their order; empty: shared equally.
+  std::vector<Eigen::Vector3d> ratios;
+};
+
+/// Where the start puts a contact surface (world frame), e.g. a palm on a plate.
+struct SurfacePose {
+  std::string surface;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
 struct InitialState {
@@ -38,6 +48,12 @@ struct InitialState {
   double yaw = 0.0;                                   ///< rad
   /// Joint name -> angle, on top of the robot's default posture.
   std::vector<std::pair<std::string, double>> posture;
+  /// Surfaces to reach by the stance IK (solveStancePosture) from that posture, the soles held
+  /// where it puts them; empty: no IK.
+  std::vector<SurfacePose> surface_poses;
+  /// With surface_poses: where the IK puts the CoM (xy), e.g. over the ZMP that the plan's
+  /// ratios ask for; none: wherever the posture puts it.
+  std::optional<Eigen::Vector2d> com_xy;
 };
 
 struct FallConfig {

@@ -47,6 +47,11 @@ struct ControllerParams {
   FrameTaskParams base{{500.0, 100.0}, 4000.0, (Vector6d() << 0, 0, 1, 1, 1, 1).finished()};
   FrameTaskParams chest{{100.0, 100.0}, 1000.0, (Vector6d() << 0, 0, 0, 1, 1, 1).finished()};
   std::string chest_frame = "torso_2_link";
+  /// The base and chest orientation targets: upright with the plan's yaw (false), or leaning as
+  /// at start() (roll and pitch as measured then, the plan's yaw), e.g. for a start with the
+  /// hands already on plates in front.
+  bool base_lean_from_start = false;
+  bool chest_lean_from_start = false;
   ContactLinkParams feet;
   ContactLinkParams hands{{{40.0, 10.0}, 1000.0, Vector6d::Ones()},
                           {true, {5e-3, 1e-7}, {1e-2, 1e-6}, 2000.0, Vector6d::Ones(), 20.0},

@@ -4,6 +4,7 @@
 // least squares on the frame pose errors with the base free, the posture pull in their null space.
 // Offline (scenario set-up, benchmarks).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,7 @@ struct PostureTarget {
 };
 
 struct StancePostureSettings {
-  int max_iterations = 200;
+  int max_iterations = 1000;    // the posture pull settles in a few hundred
   double tolerance = 1e-6;      ///< m and rad on the worst pose error
   double damping = 1e-6;        ///< λ² of the damped least-squares step
   double posture_weight = 0.1;  ///< fraction of the way back to the reference posture per
@@ -37,11 +38,14 @@ struct StancePostureResult {
   bool converged = false;
 };
 
-/// Starts from `q_reference` (also the posture the joints are pulled to). Throws InputError on a
-/// bad q_reference; a target it cannot reach is reported through `converged`/`max_error`.
+/// Starts from `q_reference` (also the posture the joints are pulled to). With `com_xy`, the CoM's
+/// horizontal position is one more target (e.g. over the ZMP the contact ratios ask for, so that
+/// the robot starts in the balance its plan expects). Throws InputError on a bad q_reference; a
+/// target it cannot reach is reported through `converged`/`max_error`.
 StancePostureResult solveStancePosture(const Model& model,
                                        const Eigen::VectorXd& q_reference,
                                        const std::vector<PostureTarget>& targets,
-                                       const StancePostureSettings& settings = {});
+                                       const StancePostureSettings& settings = {},
+                                       const std::optional<Eigen::Vector2d>& com_xy = {});
 
 }  // namespace mcid
