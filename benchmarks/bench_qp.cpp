@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <cs.h>
 #include <benchmark/benchmark.h>
 
 #include "mcid/optimization/active_set_solver.hpp"
@@ -135,6 +136,70 @@ void BM_FormQp(benchmark::State& state) {
   }
 }
 
+/// The same H and g through CSparse (the design not taken, measured for the README): the stacked
+/// W A in compressed-column form with its pattern fixed, values rewritten in place, then
+/// (WA)ᵀ and (WA)ᵀ(WA) by cs_transpose / cs_multiply (which allocate their results each call)
+/// and g by cs_gaxpy, scattered into the dense H the active-set solver factorises.
+void BM_FormQpCSparse(benchmark::State& state) {
+  mcid::ControllerQpSequence seq({static_cast<int>(state.range(0)), false, 0.01, 1});
+  mcid::QpProblem problem = seq.problem();
+  mcid::DenseQp qp = problem.makeDenseQp();
+  const mcid::QpPattern& pattern = problem.pattern();
+  const int m = static_cast<int>(pattern.numTaskRows());
+  const int n = static_cast<int>(pattern.numVariables());
+  cs_di* T = cs_di_spalloc(m, n, 1, 1, 1);
+  for (const auto& b : pattern.tasks())
+    for (Eigen::Index r = 0; r < b.rows; ++r)
+      for (Eigen::Index c : b.columns)
+        cs_di_entry(T, static_cast<int>(b.first_row + r), static_cast<int>(c), 0.0);
+  cs_di* WA = cs_di_compress(T);
+  cs_di_spfree(T);
+  // Slot of (row, column) in WA->x: columns are compressed in order, rows ascending within.
+  std::vector<int> next(WA->p, WA->p + n);
+  std::vector<std::vector<int>> slots(pattern.tasks().size());
+  for (std::size_t t = 0; t < pattern.tasks().size(); ++t) {
+    const auto& b = pattern.tasks()[t];
+    slots[t].resize(static_cast<std::size_t>(b.rows * static_cast<Eigen::Index>(b.columns.size())));
+  }
+  for (Eigen::Index row = 0; row < m; ++row)
+    for (std::size_t t = 0; t < pattern.tasks().size(); ++t) {
+      const auto& b = pattern.tasks()[t];
+      if (row < b.first_row || row >= b.first_row + b.rows) continue;
+      for (std::size_t c = 0; c < b.columns.size(); ++c)
+        slots[t][static_cast<std::size_t>(row - b.first_row) * b.columns.size() + c] =
+            next[static_cast<std::size_t>(b.columns[c])]++;
+    }
+  Eigen::VectorXd Wb(m);
+  for (auto _ : state) {
+    for (std::size_t t = 0; t < pattern.tasks().size(); ++t) {
+      const auto& b = pattern.tasks()[t];
+      const auto A = problem.taskMatrix(static_cast<Eigen::Index>(t));
+      const auto w = problem.taskWeights(static_cast<Eigen::Index>(t));
+      const auto y = problem.taskTarget(static_cast<Eigen::Index>(t));
+      for (Eigen::Index r = 0; r < b.rows; ++r) {
+        const double sw = std::sqrt(w[r]);
+        Wb[b.first_row + r] = sw * y[r];
+        for (std::size_t c = 0; c < b.columns.size(); ++c)
+          WA->x[slots[t][static_cast<std::size_t>(r) * b.columns.size() + c]] =
+              sw * A(r, static_cast<Eigen::Index>(c));
+      }
+    }
+    cs_di* WAt = cs_di_transpose(WA, 1);
+    cs_di* H = cs_di_multiply(WAt, WA);
+    qp.H.setZero();
+    for (int j = 0; j < H->n; ++j)
+      for (int k = H->p[j]; k < H->p[j + 1]; ++k) qp.H(H->i[k], j) = H->x[k];
+    qp.H.diagonal().array() += problem.regularization();
+    qp.g.setZero();
+    cs_di_gaxpy(WAt, Wb.data(), qp.g.data());
+    qp.g = -qp.g;
+    cs_di_spfree(H);
+    cs_di_spfree(WAt);
+    benchmark::DoNotOptimize(qp.H.data());
+  }
+  cs_di_spfree(WA);
+}
+
 }  // namespace
 
 // Arguments: contacts (2 → n = 68, 4 → n = 100).
@@ -175,4 +240,5 @@ BENCHMARK(BM_IpoptCold)
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FormQp)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FormQpCSparse)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
