@@ -59,6 +59,12 @@ std::unique_ptr<Controller> makeWholeBodyController(const Scenario& s, const Mod
           ? holdPlan(model, s.robot, initialConfiguration(model, s.robot, s.initial_state),
                      c.support_surfaces, s.duration + 1.0, c.ratios)
           : config::loadContactPlan(c.plan_file);
+  if (c.plan_first_phase > 0) {
+    if (c.plan_first_phase >= static_cast<int>(plan.phases.size()))
+      throw ConfigError(s.file + ": controller.plan_first_phase: the plan has only " +
+                        std::to_string(plan.phases.size()) + " phases");
+    plan.phases.erase(plan.phases.begin(), plan.phases.begin() + c.plan_first_phase);
+  }
   ComTrajectoryReport report;
   CentroidalReference centroidal = optimizeComTrajectory(plan, {}, &report);
   if (!report.converged)

@@ -42,6 +42,29 @@ PlanFollower::PlanFollower(ContactPlan plan,
   reset(0.0);
 }
 
+void PlanFollower::planApproaches(const std::vector<Transform>& start_poses) {
+  MCID_CHECK_SIZE("plan follower: start poses", start_poses.size(), plan_index_.size());
+  swings_ = planSwings(plan_);
+  for (std::size_t c = 0; c < plan_index_.size(); ++c) {
+    const int pc = plan_index_[c];
+    if (plan_.phases.front().find(pc) >= 0) continue;
+    for (int k = 1; k < static_cast<int>(plan_.phases.size()); ++k) {
+      const int i = plan_.phases[k].find(pc);
+      if (i < 0) continue;
+      const PhaseContact& first = plan_.phases[k].contacts[i];
+      SwingParameters reach = plan_.contacts[pc].swing;
+      reach.toe_lift_angle = reach.heel_strike_angle = 0.0;
+      swings_.emplace_back(pc, start_poses[c].translation, start_poses[c].rotation, first.p_WS,
+                           first.R_WS, 0.0, plan_.phaseStart(k), reach, 0.0, 0.0);
+      break;
+    }
+  }
+  std::sort(swings_.begin(), swings_.end(), [](const SwingTrajectory& a, const SwingTrajectory& b) {
+    return a.startTime() < b.startTime();
+  });
+  sample();
+}
+
 void PlanFollower::reset(double plan_time) {
   clock_.reset(plan_time);
   reference_.plan_time = plan_time;

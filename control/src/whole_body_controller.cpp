@@ -445,6 +445,12 @@ void WholeBodyController::start(const RobotMeasurements& m) {
           .toRotationMatrix();
   const Transform X_WB{R_yaw, s.estimator.configuration().head<3>()};
   for (auto& e : s.effectors) e.hold_in_base = X_WB.inverse() * s.data->frames[e.slot].pose;
+  // Contacts the plan adds later (hands reaching for plates) start from where they are.
+  std::vector<Transform> start_poses(static_cast<std::size_t>(s.contacts.size()));
+  for (const auto& e : s.effectors)
+    if (e.contact >= 0)
+      start_poses[static_cast<std::size_t>(e.contact)] = s.data->frames[e.slot].pose;
+  s.follower.planApproaches(start_poses);
   // data.frames slots 0 and 1 are the base and the chest (see the constructor).
   if (s.params.base_lean_from_start)
     s.base_lean = R_yaw.transpose() * s.data->frames[0].pose.rotation;

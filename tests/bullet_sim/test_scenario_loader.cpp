@@ -116,6 +116,9 @@ TEST(ScenarioLoader, BadFilesNameTheKeyPath) {
       {"robot: " + config::defaultRobotConfigPath() +
            "\ncontroller: {type: wbc, ratios: [[0.5, 0.5, 0.6], [0.5, 0.5, 0.5]]}\n",
        "controller.ratios: ratios must sum to 1 along each axis"},
+      {"robot: " + config::defaultRobotConfigPath() + "\ncontroller: {type: wbc, plan: " +
+           config::dataRoot() + "/config/plans/multi_contact.yaml, plan_first_phase: -1}\n",
+       "controller.plan_first_phase: expected an integer >= 0"},
       {"robot: " + config::defaultRobotConfigPath() +
            "\ncontroller: {type: wbc, params: {tasks: {base: {orientation: tilted}}}}\n",
        "controller.params.tasks.base.orientation: expected 'upright' or 'start', got 'tilted'"},

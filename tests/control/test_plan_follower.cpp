@@ -102,5 +102,49 @@ TEST_F(PlanFollowerTest, RejectsAContactThePlanDoesNotHave) {
   EXPECT_THROW(PlanFollower(*plan_, *centroidal_, hands, 0.05, {}), InputError);
 }
 
+// Section 5.2's plan adds the palms in its second phase: from where they start (measured), they
+// follow an approach swing that begins at the start pose and ends on the first placement, with
+// continuous targets, instead of jumping to the plates at t = 0.
+TEST_F(PlanFollowerTest, HandsApproachTheirFirstPlacementFromTheStartPose) {
+  const ContactPlan plan =
+      config::loadContactPlan(config::dataRoot() + "/config/plans/multi_contact.yaml");
+  const CentroidalReference centroidal = optimizeComTrajectory(plan);
+  const std::vector<Eigen::Vector2d> sole{{0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}};
+  const std::vector<Eigen::Vector2d> palm{
+      {0.05, 0.08}, {-0.05, 0.08}, {-0.05, -0.08}, {0.05, -0.08}};
+  ContactSet c(*model_, {{"left_sole", model_->frameIndex("left_sole_link"), sole, 0.7, 0, 0},
+                         {"right_sole", model_->frameIndex("right_sole_link"), sole, 0.7, 1, 0},
+                         {"left_palm", model_->frameIndex("left_palm_link"), palm, 0.7, 2, 0},
+                         {"right_palm", model_->frameIndex("right_palm_link"), palm, 0.7, 3, 0}});
+  PlanFollower f(plan, centroidal, c, 0.05, {});
+  std::vector<Transform> start(4);
+  start[2] = Transform{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.43, 0.3, 0.97)};
+  start[3] = Transform{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.43, -0.3, 0.97)};
+  f.planApproaches(start);
+  const auto& hand = f.reference().contacts[2];
+  EXPECT_FALSE(hand.enabled);
+  EXPECT_TRUE(hand.swinging);
+  EXPECT_LE((hand.target.pose.translation - start[2].translation).norm(), 1e-12);
+  const double reach = plan.phaseStart(1);
+  Eigen::Vector3d last = hand.target.pose.translation;
+  double worst_step = 0.0;
+  const auto on_plan = [](int k, const MotionReference& r) { return r.contacts[k].enabled; };
+  for (int i = 0; i < static_cast<int>(reach * 1000.0) - 1; ++i) {
+    advance(f, c, 1e-3, on_plan);
+    worst_step = std::max(worst_step, (hand.target.pose.translation - last).norm());
+    last = hand.target.pose.translation;
+  }
+  EXPECT_LE(worst_step, 1e-3);  // ≤ 1 m/s at 1 kHz: no jump
+  const PhaseContact& placement = plan.phases[1].contacts[plan.phases[1].find(2)];
+  EXPECT_LE((hand.target.pose.translation - placement.p_WS).norm(), 1e-4);
+  EXPECT_LE((hand.target.pose.rotation - placement.R_WS).norm(), 1e-3);
+  advance(f, c, 0.01, on_plan);
+  EXPECT_TRUE(hand.enabled);
+  // Without planApproaches the hand would hold its first placement from t = 0 (the old jump).
+  PlanFollower g(plan, centroidal, c, 0.05, {});
+  EXPECT_FALSE(g.reference().contacts[2].swinging);
+  EXPECT_LE((g.reference().contacts[2].target.pose.translation - placement.p_WS).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace mcid::test

@@ -176,7 +176,8 @@ void readWbcController(const YamlNode& n,
                        const RobotConfig& robot,
                        ControllerConfig& c,
                        const std::vector<std::string>& param_overrides) {
-  n.allowOnly({"type", "preset", "params", "plan", "support_surfaces", "ratios"});
+  n.allowOnly(
+      {"type", "preset", "params", "plan", "plan_first_phase", "support_surfaces", "ratios"});
   const std::string preset = n.getString("preset", "bipedal");
   std::string preset_path = controllerPresetPath(preset);
   if (!std::filesystem::exists(preset_path)) preset_path = resolveRelativeTo(preset, n.file());
@@ -196,6 +197,8 @@ void readWbcController(const YamlNode& n,
     c.plan_file = resolveRelativeTo(plan, n.file());
     if (!std::filesystem::exists(c.plan_file))
       n["plan"].fail("plan file not found: " + c.plan_file);
+    c.plan_first_phase = n.getInt("plan_first_phase", 0);
+    if (c.plan_first_phase < 0) n["plan_first_phase"].fail("expected an integer >= 0");
   }
   c.support_surfaces = {"left_sole", "right_sole"};
   if (n.has("support_surfaces")) {

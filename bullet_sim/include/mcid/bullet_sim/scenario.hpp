@@ -28,7 +28,9 @@ struct ControllerConfig {
   /// type "wbc": the whole-body controller with a preset (and the scenario's overrides on it),
   /// following a plan file, or holding `support_surfaces` where the initial posture puts them.
   ControllerParams wbc;
-  std::string plan_file;                      ///< absolute; empty: hold plan
+  std::string plan_file;  ///< absolute; empty: hold plan
+  /// The plan's phases before this one are dropped (e.g. a reach the start posture has done).
+  int plan_first_phase = 0;
   std::vector<std::string> support_surfaces;  ///< for the hold plan
   /// Hold plan: σ per support surface (eq. 10), in their order; empty: shared equally.
   std::vector<Eigen::Vector3d> ratios;

@@ -11,6 +11,7 @@
 
 #include "mcid/control/contact_set.hpp"
 #include "mcid/control/frame_task.hpp"
+#include "mcid/model/spatial.hpp"
 #include "mcid/planning/centroidal_reference.hpp"
 #include "mcid/planning/contact_plan.hpp"
 #include "mcid/planning/plan_clock.hpp"
@@ -46,6 +47,11 @@ class PlanFollower {
                const PlanClockSettings& clock);
 
   void reset(double plan_time = 0.0);
+  /// Contacts that join the plan only after its first phase (e.g. hands reaching for their
+  /// plates) move from `start_poses` (contact-set order, measured at start) to their first
+  /// placement during the phases before it, on a swing without toe or heel pitch. Replaces the
+  /// approaches of an earlier call. Allocates (call at start, not per tick).
+  void planApproaches(const std::vector<Transform>& start_poses);
   /// Advances the clock by dt with the contacts' detected touch (contact-set order) and samples
   /// the plan at the new plan time.
   void update(double dt, const ContactSet& contacts);
