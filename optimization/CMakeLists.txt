@@ -7,6 +7,8 @@ mcid_add_module(optimization
     src/qp_pattern.cpp
     src/qp_problem.cpp
     src/active_set_solver.cpp
+    src/active_set_range_space.cpp
+    src/active_set_reduction.cpp
     src/ipopt_solver.cpp
     src/fallback_solver.cpp
     src/make_qp_solver.cpp
