@@ -108,13 +108,8 @@ int runDynamics(int argc, char** argv, int first) {
 
   std::vector<FrameIndex> frames;
   if (const auto list = args.value("frames")) {
-    for (const std::string& name : splitComma(*list)) {
-      try {
-        frames.push_back(model.frameIndex(name));
-      } catch (const ModelError& e) {
-        throw ModelError(std::string("--frames: ") + e.what());
-      }
-    }
+    for (const std::string& name : splitComma(*list))
+      frames.push_back(model.frameIndex(name, "--frames"));
   }
 
   Eigen::VectorXd q, v;

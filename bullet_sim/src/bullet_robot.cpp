@@ -97,13 +97,8 @@ std::vector<std::pair<int, int>> BulletRobot::validate(
           ModelError, "plant: joint '", body.joint.name,
           "': only revolute and prismatic joints are supported");
   }
-  for (const auto& [name, params] : config.friction_overrides) {
-    try {
-      model.jointIndex(name);
-    } catch (const ModelError& e) {
-      throw ModelError(std::string("plant.joint_friction.overrides: ") + e.what());
-    }
-  }
+  for (const auto& [name, params] : config.friction_overrides)
+    model.jointIndex(name, "plant.joint_friction.overrides");
   if (config.friction_enabled)
     for (JointIndex j = 0; j < model.jointCount(); ++j)
       validateFriction(config.frictionFor(model.joint(j).name),

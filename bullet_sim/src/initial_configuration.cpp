@@ -18,12 +18,7 @@ Eigen::VectorXd initialConfiguration(const Model& model,
   const int base = model.hasFloatingBase() ? 7 : 0;
   auto set = [&](const std::vector<std::pair<std::string, double>>& posture, const char* what) {
     for (const auto& [joint, angle] : posture) {
-      JointIndex j = 0;
-      try {
-        j = model.jointIndex(joint);
-      } catch (const ModelError& e) {
-        throw ModelError(std::string(what) + ": " + e.what());
-      }
+      const JointIndex j = model.jointIndex(joint, what);
       MCID_THROW_UNLESS(std::isfinite(angle), InputError, what, ": joint '", joint,
                         "': expected a finite angle");
       q[base + j] = angle;
@@ -43,7 +38,8 @@ Eigen::VectorXd initialConfiguration(const Model& model,
     const int i = robot.surfaceIndex(name);
     MCID_THROW_UNLESS(i >= 0, ModelError, "initial_state.surface_poses: unknown surface '", name,
                       "'");
-    return model.frameIndex(robot.surfaces[static_cast<std::size_t>(i)].frame);
+    return model.frameIndex(robot.surfaces[static_cast<std::size_t>(i)].frame,
+                            "robot surface '" + name + "'");
   };
   Data data(model);
   forwardKinematics(model, data, q);

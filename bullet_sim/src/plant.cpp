@@ -31,15 +31,6 @@ struct ResolvedDisturbance {
   FrameIndex frame = 0;
 };
 
-/// The frame called `name`; the error names `what` (the model adds the closest known name).
-FrameIndex frameOf(const Model& model, const std::string& name, const std::string& what) {
-  try {
-    return model.frameIndex(name);
-  } catch (const ModelError& e) {
-    throw ModelError(what + ": " + e.what());
-  }
-}
-
 }  // namespace
 
 struct Plant::Impl {
@@ -62,23 +53,23 @@ struct Plant::Impl {
                       "plant: time_step: expected a positive number, got ", o.time_step);
     body_has_surface.assign(static_cast<std::size_t>(m.bodyCount()), 0);
     for (const auto& s : r.surfaces) {
-      const FrameIndex f = frameOf(m, s.frame, "robot surface '" + s.name + "'");
+      const FrameIndex f = m.frameIndex(s.frame, "robot surface '" + s.name + "'");
       surfaces.push_back({m.frame(f).body, {}});
       surface_frames.push_back(f);
       body_has_surface[static_cast<std::size_t>(m.frame(f).body)] = 1;
     }
     for (const auto& s : r.force_sensors) {
       ForceSensor fs;
-      fs.frame = frameOf(m, s.frame, "force sensor '" + s.name + "'");
+      fs.frame = m.frameIndex(s.frame, "force sensor '" + s.name + "'");
       fs.body = m.frame(fs.frame).body;
       force_sensors.push_back(fs);
     }
-    imu_frame = frameOf(m, r.imu.frame, "imu");
+    imu_frame = m.frameIndex(r.imu.frame, "imu");
     for (std::size_t i = 0; i < o.disturbances.size(); ++i) {
       const Disturbance& d = o.disturbances[i];
       MCID_THROW_UNLESS(d.force.allFinite() && std::isfinite(d.start) && std::isfinite(d.duration),
                         InputError, "disturbances[", i, "]: expected finite numbers");
-      const FrameIndex f = frameOf(m, d.link, "disturbances[" + std::to_string(i) + "].link");
+      const FrameIndex f = m.frameIndex(d.link, "disturbances[" + std::to_string(i) + "].link");
       disturbances.push_back({d, m.frame(f).body, f});
     }
     const int nj = m.jointCount();

@@ -13,23 +13,6 @@
 
 namespace mcid {
 
-namespace {
-JointIndex jointOf(const Model& model, const std::string& name, const char* what) {
-  try {
-    return model.jointIndex(name);
-  } catch (const ModelError& e) {
-    throw ModelError(std::string(what) + ": " + e.what());
-  }
-}
-FrameIndex frameOf(const Model& model, const std::string& name, const std::string& what) {
-  try {
-    return model.frameIndex(name);
-  } catch (const ModelError& e) {
-    throw ModelError(what + ": " + e.what());
-  }
-}
-}  // namespace
-
 JointHoldController::JointHoldController(const Model& model,
                                          const RobotConfig& robot,
                                          const JointHoldParams& params)
@@ -42,7 +25,7 @@ JointHoldController::JointHoldController(const Model& model,
   kp_ = params.kp_per_effort * effort_;
   kd_ = params.kd_per_effort * effort_;
   for (const auto& [joint, gains] : params.gain_overrides) {
-    const JointIndex j = jointOf(model, joint, "hold controller gains");
+    const JointIndex j = model.jointIndex(joint, "hold controller gains");
     kp_[j] = gains.first;
     kd_[j] = gains.second;
   }
@@ -52,18 +35,18 @@ JointHoldController::JointHoldController(const Model& model,
                       "' has no effort limit: give it gains [kp, kd]");
   target_.setZero(nj);
   for (const auto& [joint, angle] : robot.default_posture)
-    target_[jointOf(model, joint, "robot default_posture")] = angle;
+    target_[model.jointIndex(joint, "robot default_posture")] = angle;
   for (const auto& [joint, angle] : params.posture) {
-    posture_overrides_.emplace_back(jointOf(model, joint, "hold controller posture"), angle);
+    posture_overrides_.emplace_back(model.jointIndex(joint, "hold controller posture"), angle);
     target_[posture_overrides_.back().first] = angle;
   }
-  imu_frame_ = frameOf(model, robot.imu.frame, "imu");
+  imu_frame_ = model.frameIndex(robot.imu.frame, "imu");
   for (const auto& surface : params.support_surfaces) {
     const int s = robot.surfaceIndex(surface);
     MCID_THROW_UNLESS(s >= 0, ModelError, "hold controller support_surfaces: unknown surface '",
                       surface, "'");
-    support_frames_.push_back(frameOf(model, robot.surfaces[static_cast<std::size_t>(s)].frame,
-                                      "surface '" + surface + "'"));
+    support_frames_.push_back(model.frameIndex(robot.surfaces[static_cast<std::size_t>(s)].frame,
+                                               "surface '" + surface + "'"));
   }
   q_ = Eigen::VectorXd::Zero(model.nq());
   if (model.hasFloatingBase()) q_[6] = 1.0;

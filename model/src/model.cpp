@@ -60,14 +60,16 @@ namespace {
 int lookup(const std::unordered_map<std::string, int>& map,
            const std::string& name,
            const char* what,
-           const std::string& model_name) {
+           const std::string& model_name,
+           const std::string& context = "") {
   if (auto it = map.find(name); it != map.end()) return it->second;
   std::vector<std::string> known;
   known.reserve(map.size());
   for (const auto& [k, v] : map) known.push_back(k);
   std::sort(known.begin(), known.end());
   const std::string hint = detail::closestName(name, known);
-  throw ModelError(detail::concat("unknown ", what, " '", name, "' in model '", model_name, "'",
+  throw ModelError(detail::concat(context.empty() ? "" : context + ": ", "unknown ", what, " '",
+                                  name, "' in model '", model_name, "'",
                                   hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
 }
 
@@ -207,11 +209,11 @@ const Frame& Model::frame(FrameIndex index) const {
 BodyIndex Model::bodyIndex(const std::string& name) const {
   return lookup(body_index_, name, "body", name_);
 }
-JointIndex Model::jointIndex(const std::string& name) const {
-  return lookup(joint_index_, name, "joint", name_);
+JointIndex Model::jointIndex(const std::string& name, const std::string& context) const {
+  return lookup(joint_index_, name, "joint", name_, context);
 }
-FrameIndex Model::frameIndex(const std::string& name) const {
-  return lookup(frame_index_, name, "frame", name_);
+FrameIndex Model::frameIndex(const std::string& name, const std::string& context) const {
+  return lookup(frame_index_, name, "frame", name_, context);
 }
 
 Model Model::withGravity(const Eigen::Vector3d& gravity) const {

@@ -70,16 +70,18 @@ class Model {
   /// Throws ModelError on an index outside 0..jointCount() − 1.
   const Joint& joint(JointIndex index) const;
   const std::vector<std::string>& jointNames() const { return joint_names_; }
-  /// Throws ModelError naming the unknown joint (and the closest known name).
-  JointIndex jointIndex(const std::string& name) const;
+  /// Throws ModelError naming the unknown joint (and the closest known name), prefixed with
+  /// `context` (e.g. the configuration key that named it) when given.
+  JointIndex jointIndex(const std::string& name, const std::string& context = "") const;
 
   int frameCount() const { return static_cast<int>(frames_.size()); }
   const std::vector<Frame>& frames() const { return frames_; }
   /// Throws ModelError on an index outside 0..frameCount() − 1.
   const Frame& frame(FrameIndex index) const;
   bool hasFrame(const std::string& name) const { return frame_index_.count(name) > 0; }
-  /// Throws ModelError naming the unknown frame (and the closest known name).
-  FrameIndex frameIndex(const std::string& name) const;
+  /// Throws ModelError naming the unknown frame (and the closest known name), prefixed with
+  /// `context` when given.
+  FrameIndex frameIndex(const std::string& name, const std::string& context = "") const;
 
   /// Per actuated joint, in model joint order (±infinity where the URDF gives none).
   const Eigen::VectorXd& lowerPositionLimits() const { return lower_; }
