@@ -18,6 +18,7 @@ mcid_add_module(control
     src/qp_formulation.cpp
     src/plan_follower.cpp
     src/whole_body_controller.cpp
+    src/whole_body_controller_log.cpp
     src/dcm_balance.cpp
     src/anti_windup.cpp
     src/torque_law.cpp

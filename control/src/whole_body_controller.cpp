@@ -3,26 +3,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "whole_body_controller_impl.hpp"
 #include <Eigen/Geometry>
 
-#include "mcid/control/admittance_task.hpp"
-#include "mcid/control/angular_momentum_task.hpp"
-#include "mcid/control/anti_windup.hpp"
-#include "mcid/control/contact_set.hpp"
-#include "mcid/control/dcm_balance.hpp"
-#include "mcid/control/floating_base_estimator.hpp"
-#include "mcid/control/frame_task.hpp"
-#include "mcid/control/joint_limits.hpp"
-#include "mcid/control/measurement_check.hpp"
-#include "mcid/control/plan_follower.hpp"
-#include "mcid/control/posture_task.hpp"
-#include "mcid/control/qp_formulation.hpp"
-#include "mcid/control/safe_command.hpp"
-#include "mcid/control/self_collision.hpp"
-#include "mcid/control/tilt_observer.hpp"
-#include "mcid/control/torque_law.hpp"
-#include "mcid/control/wrench_tasks.hpp"
-#include "mcid/control/zmp_com_task.hpp"
 #include "mcid/model/all_terms.hpp"
 #include "mcid/model/errors.hpp"
 
@@ -78,87 +61,6 @@ bool isHand(const RobotConfig& robot, const std::string& surface_name) {
 }
 
 }  // namespace
-
-struct WholeBodyController::Impl {
-  // End effectors: every surface of the robot (feet and hands), with a pose task each.
-  struct EndEffector {
-    std::string name;
-    int surface = -1;
-    int contact = -1;  ///< index in the contact set, -1 if the plan does not use it
-    bool hand = false;
-    int slot = -1;  ///< in data.frames
-    std::unique_ptr<FrameTask> pose;
-    Transform hold_in_base;  ///< hands outside the plan keep their initial pose in the base frame
-  };
-
-  const Model& model;
-  RobotConfig robot;
-  ControllerParams params;
-  ContactSet contacts;
-  std::vector<EndEffector> effectors;
-  int contact_first_slot = 0, collision_first_slot = 0;
-  std::unique_ptr<Data> data;
-  PlanFollower follower;
-  FloatingBaseEstimator estimator;
-  std::vector<EstimatorContact> estimator_contacts;
-  PostureTask posture;
-  FrameTask base_task, chest_task;
-  ZmpComTask com_task;
-  ZmpTask zmp_task;
-  ForceDistributionTask fdist_task;
-  AngularMomentumTask angmom_task;
-  std::vector<std::unique_ptr<LocalCopTask>> cop_tasks;
-  std::vector<std::unique_ptr<AdmittanceTask>> admittance_tasks;
-  JointLimits joint_limits;
-  SelfCollision self_collision;
-  std::unique_ptr<QpFormulation> formulation;
-  TorqueLaw torque_law;
-  AntiWindup anti_windup;
-  DcmBalance dcm;
-  MeasurementCheck check;
-  SafeCommand safe;
-  Eigen::VectorXd tau_lo, tau_hi, acc_lo, acc_hi, posture_target, zeros_j;
-
-  double last_time = 0.0, base_height0 = 0.0, com_height0 = 0.0;
-  /// Base and chest orientation in the yaw-aligned frame: identity (upright) or the start lean.
-  Eigen::Matrix3d base_lean = Eigen::Matrix3d::Identity(), chest_lean = Eigen::Matrix3d::Identity();
-  bool started = false;
-  SafetyReason safety = SafetyReason::kNone;
-  MeasurementFault fault = MeasurementFault::kNone;
-  QpResult empty_result;
-  TickTiming timing;
-
-  // Run metrics (appendMetrics): steady-state ratio tracking per hold phase, safety counters.
-  static constexpr double kSteadyWindow = 0.5;  ///< s at the end of a hold phase
-  std::vector<bool> phase_holds;                ///< the phase keeps its ratios (no transfer)
-  Eigen::MatrixXd ratio_error_sum;              ///< phases × contacts
-  Eigen::VectorXd ratio_error_count;            ///< phases
-  long qp_failures = 0, measurement_rejections = 0, nonfinite_torques = 0, antiwindup_ticks = 0;
-  double max_zmp_modification = 0.0;
-
-  // Logged signals (storage owned here, registered once).
-  Eigen::Vector2d zmp_measured = Eigen::Vector2d::Zero(), zmp_qp = Eigen::Vector2d::Zero();
-  Eigen::Vector3d com_desired = Eigen::Vector3d::Zero();
-  double log_plan_time = 0, log_phase = 0, log_qp_status = 0, log_qp_iterations = 0, log_qp_us = 0,
-         log_qp_backend = 0, log_safety = 0, log_fault = 0, log_antiwindup = 1,
-         log_integral_joint_norm = 0, log_integral_base_norm = 0, log_clock_rate = 1;
-  Eigen::MatrixXd log_ratios;   ///< 9 × contacts: desired, reference, measured σ (x, y, z each)
-  Eigen::MatrixXd log_contact;  ///< 2 × contacts: enabled, activation
-  Eigen::MatrixXd log_wrench_ref, log_wrench_meas;     ///< 6 × contacts, world at the anchor
-  Eigen::MatrixXd log_effector_des, log_effector_est;  ///< 3 × end effectors: surface positions
-
-  Impl(const Model& m,
-       const RobotConfig& r,
-       ContactPlan plan,
-       CentroidalReference centroidal,
-       const ControllerParams& p);
-  void trackFrames();
-  void estimate(const RobotMeasurements& meas, double dt, bool reset);
-  void updateModel(const RobotMeasurements& meas);
-  void applyContactReferences();
-  void updateTasks(double dt);
-  void logSignals();
-};
 
 WholeBodyController::Impl::Impl(const Model& m,
                                 const RobotConfig& r,
@@ -364,58 +266,6 @@ void WholeBodyController::Impl::updateTasks(double dt) {
   }
 }
 
-void WholeBodyController::Impl::logSignals() {
-  const MotionReference& ref = follower.reference();
-  log_plan_time = ref.plan_time;
-  log_phase = ref.phase;
-  log_clock_rate = ref.rate;
-  com_desired = ref.centroidal.com;
-  // Ratios: desired (plan), reference (QP wrenches), measured (F/T), per axis.
-  Eigen::Vector3d sum_ref = Eigen::Vector3d::Zero(), sum_meas = Eigen::Vector3d::Zero();
-  for (int c = 0; c < contacts.size(); ++c) {
-    const ContactState& s = contacts.state(c);
-    if (!s.enabled) continue;
-    sum_ref += s.wrench_reference.head<3>();
-    sum_meas += s.wrench_measured.head<3>();
-  }
-  auto ratio = [](double f, double total) { return std::abs(total) > 1e-6 ? f / total : 0.0; };
-  for (int c = 0; c < contacts.size(); ++c) {
-    const ContactState& s = contacts.state(c);
-    for (int k = 0; k < 3; ++k) {
-      log_ratios(k, c) = s.ratio[k];
-      log_ratios(3 + k, c) = s.enabled ? ratio(s.wrench_reference[k], sum_ref[k]) : 0.0;
-      log_ratios(6 + k, c) = s.enabled ? ratio(s.wrench_measured[k], sum_meas[k]) : 0.0;
-    }
-    log_contact(0, c) = s.enabled ? 1.0 : 0.0;
-    log_contact(1, c) = s.activation;
-    log_wrench_ref.col(c) = s.wrench_reference;
-    log_wrench_meas.col(c) = s.wrench_measured;
-  }
-  for (std::size_t e = 0; e < effectors.size(); ++e) {
-    log_effector_des.col(static_cast<Eigen::Index>(e)) =
-        effectors[e].pose->target().pose.translation;
-    log_effector_est.col(static_cast<Eigen::Index>(e)) =
-        data->frames[effectors[e].slot].pose.translation;
-  }
-  zmpOfWrench(contacts.totalReferenceWrench(),
-              0.5 * (ref.centroidal.virtual_height.x() + ref.centroidal.virtual_height.y()), 1.0,
-              zmp_qp);
-  // Steady-state ratio tracking: the last kSteadyWindow of every hold phase.
-  const int k = ref.phase;
-  const double phase_end = follower.plan().phaseStart(k) + follower.plan().phases[k].duration;
-  if (phase_holds[k] && ref.plan_time >= phase_end - kSteadyWindow && ref.plan_time <= phase_end) {
-    for (int c = 0; c < contacts.size(); ++c)
-      if (contacts.state(c).enabled)
-        ratio_error_sum(k, c) += std::abs(log_ratios(8, c) - log_ratios(2, c));
-    ratio_error_count[k] += 1.0;
-  }
-  max_zmp_modification = std::max(max_zmp_modification, dcm.zmpModification().norm());
-  const Eigen::VectorXd& uc = torque_law.integralTerm();
-  log_integral_base_norm = uc.head<6>().norm();
-  log_integral_joint_norm = uc.tail(uc.size() - 6).norm();
-  log_antiwindup = torque_law.antiWindupFactor();
-}
-
 WholeBodyController::WholeBodyController(const Model& model,
                                          const RobotConfig& robot,
                                          ContactPlan plan,
@@ -532,71 +382,6 @@ void WholeBodyController::update(const RobotMeasurements& m, Eigen::Ref<Eigen::V
   const auto t5 = Clock::now();
   s.timing = {microseconds(t0, t1), microseconds(t1, t2), microseconds(t2, t3),
               microseconds(t3, t4), microseconds(t4, t5), microseconds(t0, t5)};
-}
-
-void WholeBodyController::registerLogSignals(LogRegistry& r) {
-  Impl& s = *impl_;
-  const std::vector<std::string> xy{"x", "y"}, xyz{"x", "y", "z"};
-  const std::vector<std::string> wrench{"fx", "fy", "fz", "nx", "ny", "nz"};
-  r.addScalar("plan_time", &s.log_plan_time);
-  r.addScalar("plan_phase", &s.log_phase);
-  r.addScalar("plan_clock_rate", &s.log_clock_rate);
-  r.addVector("zmp_des", s.follower.reference().centroidal.zmp.data(), 2, xy);
-  r.addVector("zmp_ref", s.dcm.zmpReference().data(), 2, xy);
-  r.addVector("zmp_qp", s.zmp_qp.data(), 2, xy);
-  r.addVector("zmp_est", s.zmp_measured.data(), 2, xy);
-  r.addVector("com_des", s.com_desired.data(), 3, xyz);
-  r.addVector("com_est", s.data->com_position.data(), 3, xyz);
-  r.addVector("dcm_des", s.dcm.dcmDesired().data(), 2, xy);
-  r.addVector("dcm_est", s.dcm.dcm().data(), 2, xy);
-  r.addVector("base_est", s.estimator.configuration().data(), 7,
-              {"x", "y", "z", "qx", "qy", "qz", "qw"});
-  for (int c = 0; c < s.contacts.size(); ++c) {
-    const std::string n = s.contacts.description(c).name;
-    r.addScalar(n + "_enabled", &s.log_contact(0, c));
-    r.addScalar(n + "_activation", &s.log_contact(1, c));
-    r.addVector(n + "_ratio_des", &s.log_ratios(0, c), 3, xyz);
-    r.addVector(n + "_ratio_ref", &s.log_ratios(3, c), 3, xyz);
-    r.addVector(n + "_ratio_meas", &s.log_ratios(6, c), 3, xyz);
-    r.addVector(n + "_wrench_ref", &s.log_wrench_ref(0, c), 6, wrench);
-    r.addVector(n + "_wrench_meas", &s.log_wrench_meas(0, c), 6, wrench);
-  }
-  for (std::size_t e = 0; e < s.effectors.size(); ++e) {
-    const auto col = static_cast<Eigen::Index>(e);
-    r.addVector(s.effectors[e].name + "_pos_des", &s.log_effector_des(0, col), 3, xyz);
-    r.addVector(s.effectors[e].name + "_pos_est", &s.log_effector_est(0, col), 3, xyz);
-    r.addVector(s.effectors[e].name + "_pose_err", s.effectors[e].pose->error().data(), 6,
-                {"x", "y", "z", "rx", "ry", "rz"});
-  }
-  r.addScalar("integral_base_norm", &s.log_integral_base_norm);
-  r.addScalar("integral_joint_norm", &s.log_integral_joint_norm);
-  r.addVector("integral_term", s.torque_law.integralTerm());
-  r.addScalar("antiwindup_factor", &s.log_antiwindup);
-  r.addScalar("qp_status", &s.log_qp_status);
-  r.addScalar("qp_backend", &s.log_qp_backend);
-  r.addScalar("qp_iterations", &s.log_qp_iterations);
-  r.addScalar("qp_solve_us", &s.log_qp_us);
-  r.addScalar("safety_reason", &s.log_safety);
-  r.addScalar("measurement_fault", &s.log_fault);
-}
-
-void WholeBodyController::appendMetrics(std::vector<std::pair<std::string, double>>& out) const {
-  const Impl& s = *impl_;
-  // Reported once at least one hold phase has ended inside the run.
-  double worst = -1.0;
-  for (Eigen::Index k = 0; k < s.ratio_error_sum.rows(); ++k)
-    if (s.ratio_error_count[k] > 0.0)
-      worst = std::max(worst, s.ratio_error_sum.row(k).maxCoeff() / s.ratio_error_count[k]);
-  if (worst >= 0.0) out.emplace_back("ratio_error_steady_max", worst);
-  out.emplace_back("max_zmp_modification", s.max_zmp_modification);
-  out.emplace_back("qp_failures", static_cast<double>(s.qp_failures));
-  out.emplace_back("measurement_rejections", static_cast<double>(s.measurement_rejections));
-  out.emplace_back("nonfinite_torques", static_cast<double>(s.nonfinite_torques));
-  out.emplace_back("antiwindup_ticks", static_cast<double>(s.antiwindup_ticks));
-  out.emplace_back("plan_time", s.follower.reference().plan_time);
-  out.emplace_back("plan_finished", s.follower.finished() ? 1.0 : 0.0);
-  out.emplace_back("plan_time_left",
-                   std::max(0.0, s.follower.plan().duration() - s.follower.reference().plan_time));
 }
 
 bool WholeBodyController::desiredCenterOfMass(Eigen::Vector3d& com) const {
