@@ -142,43 +142,44 @@ def plot_zmp_com(header, c, out):
     return save(fig, out, "zmp_com.png")
 
 
-def plot_ratios(header, c, out):
-    """Figure 19: desired, QP reference and measured vertical force distribution ratios."""
+def plot_per_contact(header, c, out, draw, title, filename, ncol):
+    """One row of axes per contact; draw(ax, t, name) fills each."""
     names = contact_names(header)
     if not names:
         return None
     t = c["time"]
     fig, axes = plt.subplots(len(names), 1, figsize=(10, 2.4 * len(names)), sharex=True, squeeze=False)
     for ax, n in zip(axes[:, 0], names):
+        draw(ax, t, n)
+    axes[0, 0].legend(loc="best", ncol=ncol, fontsize=8)
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return save(fig, out, filename)
+
+
+def plot_ratios(header, c, out):
+    """Figure 19: desired, QP reference and measured vertical force distribution ratios."""
+    def draw(ax, t, n):
         ax.plot(t, c[n + "_enabled"], color="0.7", label="contact z")
         ax.plot(t, c[n + "_ratio_des_z"], label="ratio des z")
         ax.plot(t, c[n + "_ratio_ref_z"], label="ratio ref z")
         ax.plot(t, c[n + "_ratio_meas_z"], label="ratio hat z", linewidth=0.8)
         ax.set_ylabel(n)
         ax.set_ylim(-0.1, 1.1)
-    axes[0, 0].legend(loc="best", ncol=4, fontsize=8)
-    axes[-1, 0].set_xlabel("time (s)")
-    fig.suptitle("force distribution ratios (Figure 19)")
-    fig.tight_layout()
-    return save(fig, out, "ratios.png")
+    return plot_per_contact(header, c, out, draw, "force distribution ratios (Figure 19)",
+                            "ratios.png", 4)
 
 
 def plot_contact_forces(header, c, out):
     """Figure 17: the QP's reference force and the measured one, per contact (z)."""
-    names = contact_names(header)
-    if not names:
-        return None
-    t = c["time"]
-    fig, axes = plt.subplots(len(names), 1, figsize=(10, 2.4 * len(names)), sharex=True, squeeze=False)
-    for ax, n in zip(axes[:, 0], names):
+    def draw(ax, t, n):
         ax.plot(t, c[n + "_wrench_ref_fz"], label="force cal z")
         ax.plot(t, c[n + "_wrench_meas_fz"], label="force est z", linewidth=0.8)
         ax.set_ylabel(n + " (N)")
-    axes[0, 0].legend(loc="best", ncol=2, fontsize=8)
-    axes[-1, 0].set_xlabel("time (s)")
-    fig.suptitle("contact forces: QP reference vs measured (Figure 17)")
-    fig.tight_layout()
-    return save(fig, out, "contact_forces.png")
+    return plot_per_contact(header, c, out, draw,
+                            "contact forces: QP reference vs measured (Figure 17)",
+                            "contact_forces.png", 2)
 
 
 def plot_foot_tracking(header, c, out):
