@@ -72,13 +72,7 @@ int ContactPlan::contactIndex(const std::string& contact_name) const {
 ContactSurface ContactPlan::surface(int phase, int index_in_phase) const {
   const PhaseContact& pc = phases[phase].contacts[index_in_phase];
   const PlanContact& c = contacts[pc.contact];
-  ContactSurface s;
-  s.name = c.name;
-  s.p_WS = pc.p_WS;
-  s.R_WS = pc.R_WS;
-  s.vertices = c.vertices;
-  s.friction = c.friction;
-  return s;
+  return ContactSurface{c.name, pc.p_WS, pc.R_WS, c.vertices, c.friction};
 }
 
 void validatePlan(const ContactPlan& plan) {

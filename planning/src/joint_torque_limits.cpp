@@ -72,13 +72,8 @@ StaticStance stanceAtPosture(const Model& model,
     const FrameIndex f = model.frameIndex(s.frame);
     const Frame& frame = model.frame(f);
     const Transform X_WF = data.body_pose[frame.body] * frame.placement;
-    ContactSurface c;
-    c.name = s.name;
-    c.p_WS = X_WF.translation;
-    c.R_WS = X_WF.rotation;
-    c.vertices = s.vertices;
-    c.friction = s.friction;
-    stance.contacts.push_back(std::move(c));
+    stance.contacts.push_back(
+        ContactSurface{s.name, X_WF.translation, X_WF.rotation, s.vertices, s.friction});
     frames.push_back(f);
   }
   if (options.torque_limits)

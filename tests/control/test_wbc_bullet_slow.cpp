@@ -2,10 +2,30 @@
 // rejecting pushes at the waist, shifting the weight by the ratios, the 11-step walk with and
 // without a sideways push mid-walk, and section 5.2's quadruple-support stance with the palms on
 // 45° plates. Each assertion is what the scenario promises its user.
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "scenario_runs.hpp"
 #include <gtest/gtest.h>
 
 namespace mcid::test {
+namespace {
+
+/// One run of `file` per force (N, world frame "fx,fy,fz"), pushed 0.1 s at the waist from t0.
+std::vector<std::pair<std::string, ScenarioRun>> pushedRuns(const std::string& file,
+                                                            double t0,
+                                                            const std::vector<std::string>& forces,
+                                                            const std::string& extra = "") {
+  std::vector<std::pair<std::string, ScenarioRun>> runs;
+  for (const std::string& force : forces)
+    runs.emplace_back(
+        force, runScenario(file, file + "_push_" + force,
+                           extra + " --push base_link," + std::to_string(t0) + ",0.1," + force));
+  return runs;
+}
+
+}  // namespace
 
 TEST(WbcBulletSlow, StandsTwentySeconds) {
   const ScenarioRun run = runScenario("stand.yaml", "stand20");
@@ -17,10 +37,8 @@ TEST(WbcBulletSlow, StandsTwentySeconds) {
 
 TEST(WbcBulletSlow, SurvivesTheIssuesPushesAtTheWaist) {
   // 0.1 s at t = 5 s: 150 N sideways both ways, 120 N forward and backward.
-  for (const char* force : {"0,150,0", "0,-150,0", "120,0,0", "-120,0,0"}) {
-    const ScenarioRun run =
-        runScenario("stand.yaml", std::string("push_") + force,
-                    std::string("--duration 10 --push base_link,5,0.1,") + force);
+  for (const auto& [force, run] : pushedRuns(
+           "stand.yaml", 5.0, {"0,150,0", "0,-150,0", "120,0,0", "-120,0,0"}, "--duration 10")) {
     EXPECT_EQ(run.exit_code, 0) << force << ": " << run.output;
     EXPECT_EQ(run.summary["fell"], false) << force;
   }
@@ -68,9 +86,7 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
 }
 
 TEST(WbcBulletSlow, WalksThroughASidewaysPushMidWalk) {
-  for (const char* force : {"0,60,0", "0,-60,0"}) {
-    const ScenarioRun run = runScenario("flat_walk.yaml", std::string("walk_push_") + force,
-                                        std::string("--push base_link,6,0.1,") + force);
+  for (const auto& [force, run] : pushedRuns("flat_walk.yaml", 6.0, {"0,60,0", "0,-60,0"})) {
     EXPECT_EQ(run.exit_code, 0) << force << ": " << run.output;
     EXPECT_EQ(run.summary["fell"], false) << force;
   }
@@ -97,10 +113,9 @@ TEST(WbcBulletSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {
 }
 
 TEST(WbcBulletSlow, QuadrupleSupportSurvivesPushesAtTheWaist) {
-  for (const char* force : {"0,150,0", "0,-150,0", "150,0,0", "-150,0,0"}) {
-    const ScenarioRun run =
-        runScenario("stand_multi_contact.yaml", std::string("mc_push_") + force,
-                    std::string("--duration 8 --push base_link,4,0.1,") + force);
+  for (const auto& [force, run] :
+       pushedRuns("stand_multi_contact.yaml", 4.0, {"0,150,0", "0,-150,0", "150,0,0", "-150,0,0"},
+                  "--duration 8")) {
     EXPECT_EQ(run.summary["fell"], false) << force << ": " << run.output;
     EXPECT_LE(run.metric("max_base_drift"), 0.05) << force;
   }

@@ -129,6 +129,18 @@ WorldConfig readWorld(const YamlNode& n) {
 
 // --- controller ----------------------------------------------------------------------------------
 
+/// A sequence of the robot's contact surface names; an unknown name fails at its index.
+std::vector<std::string> readSurfaceNames(const YamlNode& s, const RobotConfig& robot) {
+  if (!s.isSequence()) s.fail("expected a sequence of surface names");
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    names.push_back(s.at(i).asString());
+    if (robot.surfaceIndex(names.back()) < 0)
+      s.at(i).fail("unknown contact surface '" + names.back() + "'");
+  }
+  return names;
+}
+
 void readPosture(const YamlNode& n, std::vector<std::pair<std::string, double>>& posture) {
   if (!n.isMap()) n.fail("expected a map joint name -> angle (rad)");
   for (const auto& joint : n.keys()) posture.emplace_back(joint, n[joint].asDouble());
@@ -150,16 +162,8 @@ void readHoldController(const YamlNode& n, const RobotConfig& robot, ControllerC
     }
   }
   p.gravity_compensation = n.getBool("gravity_compensation", p.gravity_compensation);
-  if (n.has("support_surfaces")) {
-    const YamlNode s = n["support_surfaces"];
-    if (!s.isSequence()) s.fail("expected a sequence of surface names");
-    p.support_surfaces.clear();
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const std::string name = s.at(i).asString();
-      if (robot.surfaceIndex(name) < 0) s.at(i).fail("unknown contact surface '" + name + "'");
-      p.support_surfaces.push_back(name);
-    }
-  }
+  if (n.has("support_surfaces"))
+    p.support_surfaces = readSurfaceNames(n["support_surfaces"], robot);
   const std::string target = n.getString("target", "start");
   if (target == "start")
     p.target = JointHoldParams::Target::Start;
@@ -201,16 +205,8 @@ void readWbcController(const YamlNode& n,
     if (c.plan_first_phase < 0) n["plan_first_phase"].fail("expected an integer >= 0");
   }
   c.support_surfaces = {"left_sole", "right_sole"};
-  if (n.has("support_surfaces")) {
-    const YamlNode s = n["support_surfaces"];
-    if (!s.isSequence()) s.fail("expected a sequence of surface names");
-    c.support_surfaces.clear();
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const std::string name = s.at(i).asString();
-      if (robot.surfaceIndex(name) < 0) s.at(i).fail("unknown contact surface '" + name + "'");
-      c.support_surfaces.push_back(name);
-    }
-  }
+  if (n.has("support_surfaces"))
+    c.support_surfaces = readSurfaceNames(n["support_surfaces"], robot);
   if (n.has("ratios")) {
     const YamlNode r = n["ratios"];
     if (plan != "hold") r.fail("ratios apply to the hold plan only");
