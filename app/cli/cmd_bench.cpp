@@ -79,11 +79,12 @@ int bench(const BenchLine& line) {
                         {"qp_solve", r.qp_solve_us},
                         {"torque", r.torque_us}}}});
     } else {
-      std::printf("%-9d %-10d %10.1f %10.1f %14.1f %11.1f %9.1f %7.2f   %.1f %.1f %.1f %.1f (%.1f) %.1f%s\n",
-                  r.contacts, r.variables, r.median_us, r.p99_us, r.cpu_median_us, r.cpu_p99_us,
-                  r.floor_median_us, r.floorRatio(),
-                  r.estimation_us, r.model_us, r.tasks_us, r.qp_us, r.qp_solve_us, r.torque_us,
-                  r.safety_events > 0 ? "   (safe-command ticks!)" : "");
+      std::printf(
+          "%-9d %-10d %10.1f %10.1f %14.1f %11.1f %9.1f %7.2f   %.1f %.1f %.1f %.1f (%.1f) "
+          "%.1f%s\n",
+          r.contacts, r.variables, r.median_us, r.p99_us, r.cpu_median_us, r.cpu_p99_us,
+          r.floor_median_us, r.floorRatio(), r.estimation_us, r.model_us, r.tasks_us, r.qp_us,
+          r.qp_solve_us, r.torque_us, r.safety_events > 0 ? "   (safe-command ticks!)" : "");
     }
   }
   if (line.json) std::cout << rows.dump(2) << "\n";

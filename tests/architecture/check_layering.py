@@ -48,6 +48,8 @@ PLANNING_REFERENCE_TYPES = {
 }
 PLANNING_OPTIMISERS = {
     "com_trajectory_optimizer.hpp",  # NLopt CoM trajectory (offline)
+    "com_trajectory_problem.hpp",  # the constrained CoM problem the optimiser solves (offline)
+    "plan_feasibility.hpp",  # per-phase torque-limited CFR of a plan (offline analysis)
     "feasible_region.hpp",  # CoM feasible regions by LPs (offline)
     "joint_torque_limits.hpp",  # torque-limit rows of the feasible-region LPs
     "stance_posture.hpp",  # stance inverse kinematics (offline)

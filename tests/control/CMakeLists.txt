@@ -16,3 +16,7 @@ mcid_add_test(test_joint_limits SOURCES test_joint_limits.cpp LIBS mcid::control
 # contacts, the safe-command paths.
 mcid_add_test(test_tick_no_alloc SOURCES test_tick_no_alloc.cpp
               LIBS mcid::control mcid::bullet_sim mcid::config mcid::testing)
+# Issue 10.3 in closed loop: an injected primary failure answered by Ipopt; an over-budget
+# fallback ending in the safe command within the budget (Bullet stand, about 10 s).
+mcid_add_test(test_qp_budget_closed_loop SOURCES test_qp_budget_closed_loop.cpp
+              LIBS mcid::control mcid::bullet_sim mcid::config mcid::testing)
