@@ -21,6 +21,8 @@ const char* const kBenchUsage =
     "and constraints, QP, torque law) of the whole-body controller on the robot standing at its\n"
     "default posture, in closed loop with the rigid-contact plant: 2 contacts (soles, bipedal\n"
     "preset) and 4 contacts (soles and palms, multi-contact preset).\n"
+    "Every solve runs to its end: the presets' per-solve time budget (qp.time_limit_fraction) is\n"
+    "off here, so a slow tick is timed, not cut into a safe-command tick.\n"
     "Each row has the dense floor beside it, measured in the same run: one dense LLT of that\n"
     "tick's QP Hessian (n x n), timed after every tick; /floor is the tick's median over it.\n"
     "  --json        a list of {\"contacts\", \"variables\", \"median_us\", \"p99_us\", "
@@ -71,6 +73,7 @@ int bench(const BenchLine& line) {
                       {"floor_ratio", r.floorRatio()},
                       {"ticks", r.ticks},
                       {"safety_events", r.safety_events},
+                      {"first_safety_reason", r.first_safety_reason},
                       {"stages",
                        {{"estimation", r.estimation_us},
                         {"model", r.model_us},

@@ -96,11 +96,12 @@ py::list benchTick(long ticks, const std::optional<std::string>& robot_file) {
     py::dict stages(py::arg("estimation") = r.estimation_us, py::arg("model") = r.model_us,
                     py::arg("tasks") = r.tasks_us, py::arg("qp") = r.qp_us,
                     py::arg("torque") = r.torque_us);
-    rows.append(py::dict(py::arg("contacts") = r.contacts, py::arg("variables") = r.variables,
-                         py::arg("median_us") = r.median_us, py::arg("p99_us") = r.p99_us,
-                         py::arg("cpu_median_us") = r.cpu_median_us,
-                         py::arg("cpu_p99_us") = r.cpu_p99_us, py::arg("ticks") = r.ticks,
-                         py::arg("safety_events") = r.safety_events, py::arg("stages") = stages));
+    rows.append(py::dict(
+        py::arg("contacts") = r.contacts, py::arg("variables") = r.variables,
+        py::arg("median_us") = r.median_us, py::arg("p99_us") = r.p99_us,
+        py::arg("cpu_median_us") = r.cpu_median_us, py::arg("cpu_p99_us") = r.cpu_p99_us,
+        py::arg("ticks") = r.ticks, py::arg("safety_events") = r.safety_events,
+        py::arg("first_safety_reason") = r.first_safety_reason, py::arg("stages") = stages));
   }
   return rows;
 }
@@ -115,7 +116,8 @@ void bindRuns(py::module_& m) {
         R"doc(Times the whole control tick of the whole-body controller standing in closed loop
 with the rigid-contact plant, with 2 contacts (soles, bipedal preset) and 4 (soles and palms,
 multi-contact preset), as `mcid bench tick --json`: a list of dicts with contacts, variables,
-median_us, p99_us, cpu_median_us, cpu_p99_us, ticks, safety_events, stages {...}.)doc");
+median_us, p99_us, cpu_median_us, cpu_p99_us, ticks, safety_events, first_safety_reason,
+stages {...}. The solves run to their end (the preset's per-solve budget is off).)doc");
 }
 
 }  // namespace mcid::python

@@ -81,7 +81,8 @@ def test_bench_tick_times_two_and_four_contacts():
     rows = mcid.bench_tick(ticks=30)
     assert [r["contacts"] for r in rows] == [2, 4]
     for r in rows:
-        assert r["ticks"] == 30 and r["safety_events"] == 0
+        assert r["ticks"] == 30
+        assert r["safety_events"] == 0, r["first_safety_reason"]
         assert r["variables"] > 0 and r["p99_us"] >= r["median_us"] > 0.0
         assert set(r["stages"]) == {"estimation", "model", "tasks", "qp", "torque"}
     assert rows[1]["variables"] > rows[0]["variables"]

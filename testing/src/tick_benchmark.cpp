@@ -94,7 +94,14 @@ TickBenchRow runTickBenchmark(const Model& model,
                               int contact_count,
                               int ticks) {
   MCID_THROW_UNLESS(ticks > 0, InputError, "tick benchmark: ticks must be > 0, got ", ticks);
-  TickBenchSetup s = makeTickBenchSetup(model, robot, params, contact_count, ticks * 1e-3 + 2.0);
+  // The benchmark times every solve to its end: the preset's per-solve budget (issue 10.3) is a
+  // run-time guard whose closed-loop behaviour test_qp_budget_closed_loop proves. Left on, one
+  // slow tick on a loaded machine would turn into a safe-command tick and change what is timed.
+  ControllerParams unbudgeted = params;
+  unbudgeted.qp_time_limit_fraction = 0.0;
+  unbudgeted.qp.settings.time_limit_us = 0.0;
+  TickBenchSetup s =
+      makeTickBenchSetup(model, robot, unbudgeted, contact_count, ticks * 1e-3 + 2.0);
   for (int i = 0; i < 200; ++i) s.tick();  // warm-up: caches, warm start
   std::vector<double> total, cpu, est, model_us, tasks, qp, torque, floor_us, solve_us;
   for (auto* v : {&total, &cpu, &est, &model_us, &tasks, &qp, &torque, &floor_us, &solve_us})
@@ -120,7 +127,9 @@ TickBenchRow runTickBenchmark(const Model& model,
     qp.push_back(t.qp);
     solve_us.push_back(s.controller->lastQpResult().solve_us);
     torque.push_back(t.torque);
-    if (!s.controller->lastStatus().ok()) ++row.safety_events;
+    if (const TickStatus& st = s.controller->lastStatus(); !st.ok()) {
+      if (row.safety_events++ == 0) row.first_safety_reason = safetyReasonName(st.safety);
+    }
   }
   row.variables = s.controller->qpVariables();
   row.ticks = ticks;

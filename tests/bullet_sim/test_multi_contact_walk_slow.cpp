@@ -70,13 +70,15 @@ void expectTheWalkSucceeds(const ScenarioRun& run) {
     for (const std::string palm : {"left_palm", "right_palm"}) {
       double error = 0.0;
       int n = 0;
-      for (std::size_t k = i; k < end; ++k)
+      for (std::size_t k = i; k < end; ++k) {
         if (t[k] - t[i] >= 0.3) {
           error += log[palm + "_ratio_meas_z"][k] - log[palm + "_ratio_des_z"][k];
           ++n;
         }
-      if (n > 0)
+      }
+      if (n > 0) {
         EXPECT_LE(std::abs(error / n), 0.05) << palm << " in the hold from t = " << t[i] << " s";
+      }
     }
     ++holds;
     i = end;

@@ -137,7 +137,7 @@ TEST(TickNoAlloc, TheSafeCommandPaths) {
   const StandingSetup setup(5.0);
   // Measurement faults of every kind, and a QP the active-set solver cannot solve (an absurd
   // self-collision damper makes it infeasible; Ipopt, which allocates, is not in the chain).
-  ControllerParams params;
+  ControllerParams params = StandingSetup::defaultParams();
   params.qp.solver = "active-set";
   auto c = setup.controller(params);
   RigidContactPlant plant(setup.model, setup.robot, setup.q0, {"left_sole", "right_sole"});

@@ -113,10 +113,12 @@ TEST(PlanFeasibility, JvrcWristsCarryTheRatiosOnThePaperPlates) {
     EXPECT_TRUE(p.reached) << "phase " << p.phase << ": " << p.ik_error;
     expectEquilibriumWithTheShares(a, p);
     EXPECT_LT(p.best.worst_ratio, 0.7) << "phase " << p.phase;
-    for (int j = 0; j < a.model.jointCount(); ++j)
-      if (a.model.jointNames()[j].find("WRIST") != std::string::npos)
+    for (int j = 0; j < a.model.jointCount(); ++j) {
+      if (a.model.jointNames()[j].find("WRIST") != std::string::npos) {
         EXPECT_LT(std::abs(p.best.torque[j]) / a.model.effortLimits()[j], 0.15)
             << a.model.jointNames()[j] << ", phase " << p.phase;
+      }
+    }
     EXPECT_GE(p.com_margin, 0.08) << "phase " << p.phase;
   }
 }

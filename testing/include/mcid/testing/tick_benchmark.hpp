@@ -5,6 +5,7 @@
 // `mcid bench tick` and benchmarks/bench_tick.cpp.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,7 +54,8 @@ struct TickBenchRow {
   double floor_median_us = 0.0, floor_p99_us = 0.0;
   double floorRatio() const { return floor_median_us > 0.0 ? median_us / floor_median_us : 0.0; }
   int ticks = 0;
-  int safety_events = 0;  ///< ticks that ended in the safe command
+  int safety_events = 0;            ///< ticks that ended in the safe command
+  std::string first_safety_reason;  ///< the first such tick's reason ("" when none)
 };
 
 /// Times `ticks` control ticks after a warm-up, per contact count.
