@@ -16,8 +16,9 @@ add_executable(mcid
   cli/cmd_clearance.cpp)
 target_include_directories(mcid PRIVATE cli)
 # YAML is read only through mcid::config; JSON (CLI input/output) only here.
-target_link_libraries(mcid PRIVATE mcid::config mcid::replay mcid::runner ${mcid_umbrella_deps} nlohmann_json::nlohmann_json
-                                   CLI11::CLI11)
+# mcid::testing: the benchmark rigs behind `mcid qp bench` and `mcid bench tick`.
+target_link_libraries(mcid PRIVATE mcid::config mcid::replay mcid::runner ${mcid_umbrella_deps}
+                                   mcid::testing nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(mcid PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(mcid PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS mcid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

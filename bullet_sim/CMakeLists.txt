@@ -18,7 +18,5 @@ mcid_add_module(bullet_sim
     src/hdf5_log.cpp
     src/run_evaluator.cpp
     src/closed_loop.cpp
-    src/rigid_contact_plant.cpp
-    src/tick_benchmark.cpp
   PUBLIC_DEPS mcid::control
   PRIVATE_DEPS PkgConfig::BULLET hdf5::hdf5 ZLIB::ZLIB Threads::Threads)

@@ -22,7 +22,8 @@ pybind11_add_module(mcid_python NO_EXTRAS
   src/module.cpp src/model_bindings.cpp src/solver_bindings.cpp src/run_bindings.cpp)
 set_target_properties(mcid_python PROPERTIES OUTPUT_NAME _mcid
                       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/mcid")
-target_link_libraries(mcid_python PRIVATE mcid::runner mcid::config ${mcid_umbrella_deps})
+target_link_libraries(mcid_python PRIVATE mcid::runner mcid::config ${mcid_umbrella_deps}
+                                          mcid::testing)  # mcid.bench_tick: the tick benchmark
 target_compile_options(mcid_python PRIVATE -Wall -Wextra)
 configure_file(mcid/__init__.py "${CMAKE_CURRENT_BINARY_DIR}/mcid/__init__.py" COPYONLY)
 

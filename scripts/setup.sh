@@ -24,6 +24,7 @@ packages=(
   chromium                 # the replay page's headless-browser test (tests/replay)
   pybind11-dev python3-dev # the Python bindings (python/)
   python3-numpy python3-pytest python3-pandas  # their tests and the example script
+  clang-format-14          # the format gate of CI (scripts/format.sh --check)
 )
 # The replay viewer bundles three.js from npm at configure time (app/replay/viewer). Debian's npm
 # is only added when no npm is on PATH (a NodeSource nodejs ships its own and conflicts with it).

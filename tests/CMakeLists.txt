@@ -24,7 +24,6 @@ function(mcid_add_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:mcid_test_alloc>)
   target_link_libraries(${name} PRIVATE mcid_test_support GTest::gtest_main ${ARG_LIBS})
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
   add_dependencies(${name} mcid)
   list(LENGTH ARG_LABELS label_count)
   if(label_count GREATER 1)
@@ -41,12 +40,41 @@ mcid_add_test(test_cli_bench SOURCES app/test_cli_bench.cpp LIBS nlohmann_json::
 mcid_add_test(test_config_loader SOURCES app/test_config_loader.cpp app/test_controller_params_loader.cpp
               app/test_wbc_scenario_loader.cpp LIBS mcid::config)
 
-foreach(module model optimization planning control bullet_sim)
+foreach(module core model optimization planning control bullet_sim)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()
 endforeach()
 add_subdirectory(replay)  # app/replay: the page's data, and the page in headless chromium
+
+# The module graph (tests/architecture/check_layering.py): checked by the build, so that a forbidden
+# include (e.g. control including a planning optimiser) fails it, and by CTest, with a self-test
+# proving that the check catches planted violations.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(mcid_layering_check ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layering.py)
+file(GLOB_RECURSE mcid_layered_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/core/*.?pp ${PROJECT_SOURCE_DIR}/model/*.?pp
+     ${PROJECT_SOURCE_DIR}/optimization/*.?pp ${PROJECT_SOURCE_DIR}/planning/*.?pp
+     ${PROJECT_SOURCE_DIR}/control/*.?pp ${PROJECT_SOURCE_DIR}/testing/*.?pp
+     ${PROJECT_SOURCE_DIR}/bullet_sim/*.?pp ${PROJECT_SOURCE_DIR}/app/config/*.?pp)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layering.stamp
+                   COMMAND Python3::Interpreter ${mcid_layering_check} ${PROJECT_SOURCE_DIR}
+                   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/layering.stamp
+                   DEPENDS ${mcid_layering_check} ${mcid_layered_sources}
+                           ${PROJECT_SOURCE_DIR}/app/config/CMakeLists.txt
+                   COMMENT "Checking the includes against the module graph" VERBATIM)
+add_custom_target(mcid_layering ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/layering.stamp)
+add_test(NAME layering COMMAND Python3::Interpreter ${mcid_layering_check} ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_self_test
+         COMMAND Python3::Interpreter ${mcid_layering_check} ${PROJECT_SOURCE_DIR} --self-test)
+# No robot named in the libraries (issue 16.3): the names come from the shipped configs and URDFs.
+set(mcid_robot_names_check ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_robot_names.py)
+add_test(NAME no_robot_names_in_libraries
+         COMMAND Python3::Interpreter ${mcid_robot_names_check} ${PROJECT_SOURCE_DIR})
+add_test(NAME no_robot_names_self_test
+         COMMAND Python3::Interpreter ${mcid_robot_names_check} ${PROJECT_SOURCE_DIR} --self-test)
+set_tests_properties(layering layering_self_test no_robot_names_in_libraries
+                     no_robot_names_self_test PROPERTIES LABELS unit TIMEOUT 120)
 
 # find_package(mcid) from a downstream project against the install tree.
 add_test(NAME downstream_find_package

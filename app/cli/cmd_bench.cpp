@@ -8,11 +8,11 @@
 #include "commands.hpp"
 #include <nlohmann/json.hpp>
 
-#include "mcid/bullet_sim/tick_benchmark.hpp"
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/model/urdf_parser.hpp"
+#include "mcid/testing/tick_benchmark.hpp"
 
 namespace mcid::cli {
 
@@ -23,6 +23,8 @@ const char* const kBenchUsage =
     "and constraints, QP, torque law) of the whole-body controller on the robot standing at its\n"
     "default posture, in closed loop with the rigid-contact plant: 2 contacts (soles, bipedal\n"
     "preset) and 4 contacts (soles and palms, multi-contact preset).\n"
+    "Every solve runs to its end: the presets' per-solve time budget (qp.time_limit_fraction) is\n"
+    "off here, so a slow tick is timed, not cut into a safe-command tick.\n"
     "Each row has the dense floor beside it, measured in the same run: one dense LLT of that\n"
     "tick's QP Hessian (n x n), timed after every tick; /floor is the tick's median over it.\n"
     "  --json        a list of {\"contacts\", \"variables\", \"median_us\", \"p99_us\", "
@@ -81,6 +83,7 @@ int bench(const BenchLine& line) {
                       {"floor_ratio", r.floorRatio()},
                       {"ticks", r.ticks},
                       {"safety_events", r.safety_events},
+                      {"first_safety_reason", r.first_safety_reason},
                       {"stages",
                        {{"estimation", r.estimation_us},
                         {"model", r.model_us},
@@ -89,11 +92,12 @@ int bench(const BenchLine& line) {
                         {"qp_solve", r.qp_solve_us},
                         {"torque", r.torque_us}}}});
     } else {
-      std::printf("%-9d %-10d %10.1f %10.1f %14.1f %11.1f %9.1f %7.2f   %.1f %.1f %.1f %.1f (%.1f) %.1f%s\n",
-                  r.contacts, r.variables, r.median_us, r.p99_us, r.cpu_median_us, r.cpu_p99_us,
-                  r.floor_median_us, r.floorRatio(),
-                  r.estimation_us, r.model_us, r.tasks_us, r.qp_us, r.qp_solve_us, r.torque_us,
-                  r.safety_events > 0 ? "   (safe-command ticks!)" : "");
+      std::printf(
+          "%-9d %-10d %10.1f %10.1f %14.1f %11.1f %9.1f %7.2f   %.1f %.1f %.1f %.1f (%.1f) "
+          "%.1f%s\n",
+          r.contacts, r.variables, r.median_us, r.p99_us, r.cpu_median_us, r.cpu_p99_us,
+          r.floor_median_us, r.floorRatio(), r.estimation_us, r.model_us, r.tasks_us, r.qp_us,
+          r.qp_solve_us, r.torque_us, r.safety_events > 0 ? "   (safe-command ticks!)" : "");
     }
   }
   if (line.json) std::cout << rows.dump(2) << "\n";

@@ -18,7 +18,7 @@
 #include "mcid/config/plan_loader.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/config/stance_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
 #include "mcid/planning/feasible_region.hpp"
@@ -192,17 +192,16 @@ Json robotFeasibilityJson(const Model& model,
     doc["area"] = p.region.area();
     doc["status"] = toString(p.region.status);
     doc["lps"] = p.region.lp_count;
-    doc["robot"] = {
-        {"reached", p.reached},
-        {"ik_error", p.ik_error},
-        {"joint_range_margin", p.joint_range_margin},
-        {"joint_range_joint", model.jointNames()[p.joint_range_joint]},
-        {"com", {p.com.x(), p.com.y(), p.com.z()}},
-        {"com_margin", p.com_margin},
-        {"planned_in_pyramids", p.planned_in_pyramids},
-        {"planned", ratiosJson(model, p.planned)},
-        {"best", ratiosJson(model, p.best)},
-        {"q", std::vector<double>(p.q.data(), p.q.data() + p.q.size())}};
+    doc["robot"] = {{"reached", p.reached},
+                    {"ik_error", p.ik_error},
+                    {"joint_range_margin", p.joint_range_margin},
+                    {"joint_range_joint", model.jointNames()[p.joint_range_joint]},
+                    {"com", {p.com.x(), p.com.y(), p.com.z()}},
+                    {"com_margin", p.com_margin},
+                    {"planned_in_pyramids", p.planned_in_pyramids},
+                    {"planned", ratiosJson(model, p.planned)},
+                    {"best", ratiosJson(model, p.best)},
+                    {"q", std::vector<double>(p.q.data(), p.q.data() + p.q.size())}};
   }
   return model.jointNames();
 }
@@ -218,8 +217,8 @@ void printRobotFeasibility(const Model& model, const std::vector<PhaseFeasibilit
               << p.ik_error << std::fixed << std::setprecision(3) << std::setw(9)
               << p.joint_range_margin << " " << std::left << std::setw(18)
               << name(p.joint_range_joint) << std::right << std::setw(9) << p.com_margin
-              << std::setprecision(2) << std::setw(8) << p.planned.worst_ratio << " "
-              << std::left << std::setw(18) << name(p.planned.worst_joint) << std::right
+              << std::setprecision(2) << std::setw(8) << p.planned.worst_ratio << " " << std::left
+              << std::setw(18) << name(p.planned.worst_joint) << std::right
               << (p.planned_in_pyramids ? "      " : " (out)");
     if (p.best.valid)
       std::cout << std::setw(8) << p.best.worst_ratio << " " << name(p.best.worst_joint);

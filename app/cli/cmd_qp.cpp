@@ -12,11 +12,11 @@
 #include "commands.hpp"
 #include <nlohmann/json.hpp>
 
-#include "mcid/model/errors.hpp"
-#include "mcid/optimization/controller_qp_sequence.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/optimization/dense_qp.hpp"
-#include "mcid/optimization/qp_benchmark.hpp"
 #include "mcid/optimization/qp_solver.hpp"
+#include "mcid/testing/controller_qp_sequence.hpp"
+#include "mcid/testing/qp_benchmark.hpp"
 
 namespace mcid::cli {
 

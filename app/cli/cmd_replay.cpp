@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include <CLI/CLI.hpp>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/replay/replay_page.hpp"
 
 namespace mcid::cli {

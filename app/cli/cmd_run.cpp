@@ -10,7 +10,7 @@
 
 #include "mcid/bullet_sim/closed_loop.hpp"
 #include "mcid/bullet_sim/log_file.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/version.hpp"
 #include "mcid/replay/replay_page.hpp"
 #include "mcid/replay/run_record.hpp"

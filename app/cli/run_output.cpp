@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "mcid/config/paths.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/runner/scenario_run.hpp"
 
 namespace mcid::cli {

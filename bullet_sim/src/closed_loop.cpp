@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/com.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 
@@ -16,7 +16,8 @@ namespace mcid {
 namespace {
 /// Heading of the base frame's x axis about the world z axis (q: model convention).
 double baseYaw(const Eigen::VectorXd& q) {
-  const Eigen::Matrix3d R = Eigen::Quaterniond(q[6], q[3], q[4], q[5]).normalized().toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond(q[6], q[3], q[4], q[5]).normalized().toRotationMatrix();
   return std::atan2(R(1, 0), R(0, 0));
 }
 }  // namespace
@@ -256,7 +257,8 @@ RunSummary ClosedLoop::summary() const {
       r.criteria_failure = "metric '" + name + "' was not reported";
     } else if (!(it->second <= limit)) {
       r.criteria_met = false;
-      r.criteria_failure = name + " = " + std::to_string(it->second) + " > " + std::to_string(limit);
+      r.criteria_failure =
+          name + " = " + std::to_string(it->second) + " > " + std::to_string(limit);
     }
   }
   for (const auto& [name, minimum] : options_.criteria.metric_minimums) {

@@ -20,7 +20,7 @@
 #include <hdf5.h>
 #include <zlib.h>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::detail {
 

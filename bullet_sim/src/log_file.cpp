@@ -15,7 +15,7 @@
 
 #include "log_sinks.hpp"
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid {
 

@@ -9,10 +9,10 @@
 #include "noise_source.hpp"
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/configuration.hpp"
 #include "mcid/model/data.hpp"
 #include "mcid/model/dynamics.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 
@@ -59,10 +59,9 @@ struct Plant::Impl {
                         "' is not a surface of robot '", r.name, "'");
     for (const auto& s : r.surfaces) {
       const FrameIndex f = m.frameIndex(s.frame, "robot surface '" + s.name + "'");
-      const bool expected =
-          o.expected_surfaces.empty() ||
-          std::find(o.expected_surfaces.begin(), o.expected_surfaces.end(), s.name) !=
-              o.expected_surfaces.end();
+      const bool expected = o.expected_surfaces.empty() ||
+                            std::find(o.expected_surfaces.begin(), o.expected_surfaces.end(),
+                                      s.name) != o.expected_surfaces.end();
       surfaces.push_back({m.frame(f).body, {}, expected});
       surface_frames.push_back(f);
       body_has_surface[static_cast<std::size_t>(m.frame(f).body)] = 1;
@@ -116,7 +115,7 @@ struct Plant::Impl {
   }
 
   /// The colliding self-collision pairs must start apart: an overlap would be resolved by one
-  /// violent depenetration impulse (coarse boxes, e.g. TALOS's torso box around its shoulders).
+  /// violent depenetration impulse (coarse boxes, e.g. a torso box around the shoulders).
   void checkSelfCollisionPairsApart() {
     if (options.self_collision_pairs.empty()) return;
     btMultiBodyDynamicsWorld& w = bullet.world();
@@ -132,7 +131,8 @@ struct Plant::Impl {
         depth = std::min(depth, static_cast<double>(manifold->getContactPoint(i).getDistance()));
       MCID_THROW_UNLESS(depth > -1e-3, InputError, "plant: self-collision pair (",
                         model.body(a).name, ", ", model.body(b).name, ") overlaps by ",
-                        -1e3 * depth, " mm at the start posture: drop the pair or move the limbs apart");
+                        -1e3 * depth,
+                        " mm at the start posture: drop the pair or move the limbs apart");
     }
   }
 

@@ -7,7 +7,9 @@ namespace mcid {
 UnexpectedContactMonitor::UnexpectedContactMonitor(const Model& model,
                                                    const WorldGeometry& world,
                                                    double episode_gap)
-    : world_(world), episode_gap_(episode_gap), links_(static_cast<std::size_t>(model.bodyCount())) {
+    : world_(world),
+      episode_gap_(episode_gap),
+      links_(static_cast<std::size_t>(model.bodyCount())) {
   for (BodyIndex b = 0; b < model.bodyCount(); ++b)
     links_[static_cast<std::size_t>(b)].record.link = model.body(b).name;
   order_.reserve(links_.size());

@@ -5,8 +5,8 @@
 #include <Eigen/Geometry>
 
 #include "mcid/control/log_registry.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/data.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/model.hpp"
 
 namespace mcid {

@@ -1,6 +1,6 @@
 #include "mcid/control/qp_formulation.hpp"
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid {
 
@@ -62,7 +62,8 @@ QpFormulation::QpFormulation(const Model& model,
       x_(Eigen::VectorXd::Zero(nv_ + nrho_)) {
   MCID_THROW_UNLESS(model.hasFloatingBase(), InputError,
                     "QP formulation: the robot must have a floating base");
-  MCID_THROW_UNLESS(solver_ != nullptr, InputError, "QP formulation: make_solver returned no solver");
+  MCID_THROW_UNLESS(solver_ != nullptr, InputError,
+                    "QP formulation: make_solver returned no solver");
   problem_.setRegularization(params.regularization);
   problem_.taskMatrix(release_task_).setIdentity();
   problem_.taskTarget(release_task_).setZero();

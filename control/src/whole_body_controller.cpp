@@ -7,8 +7,8 @@
 #include "whole_body_controller_impl.hpp"
 #include <Eigen/Geometry>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/all_terms.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/planning/centroidal_reference.hpp"
 #include "mcid/planning/contact_plan.hpp"
 
@@ -95,7 +95,8 @@ WholeBodyController::Impl::Impl(const Model& m,
   tau_lo = -tau_hi;
   acc_lo = acc_hi = Eigen::VectorXd::Zero(nj);
   qp_time_limit_us = params.qp.settings.time_limit_us;
-  measured_zmp_min_force = p.transitions.measured_zmp_min_weight_fraction * m.totalMass() * 9.81;
+  measured_zmp_min_force =
+      p.transitions.measured_zmp_min_weight_fraction * m.totalMass() * m.gravity().norm();
   for (int c = 0; c < contacts.size(); ++c)
     contact_is_hand.push_back(isHand(r, contacts.description(c).name));
   trackFrames();
@@ -128,8 +129,11 @@ WholeBodyController::Impl::Impl(const Model& m,
 void WholeBodyController::Impl::trackFrames() {
   // data.frames: [base, chest, end effectors..., contact surfaces..., self-collision bodies...];
   // the base and chest slots are kBaseSlot and kChestSlot.
+  MCID_THROW_UNLESS(!params.chest_frame.empty(), InputError,
+                    "controller params: tasks.chest.frame is not set (name the robot's torso link "
+                    "in the preset)");
   std::vector<FrameIndex> frames{model.frameIndex(model.body(0).name),
-                                 model.frameIndex(params.chest_frame)};
+                                 model.frameIndex(params.chest_frame, "tasks.chest.frame")};
   for (std::size_t s = 0; s < robot.surfaces.size(); ++s) {
     EndEffector e;
     e.slot.name = robot.surfaces[s].name;

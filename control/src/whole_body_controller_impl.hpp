@@ -53,7 +53,7 @@ struct WholeBodyController::Impl {
   /// (horizontal; z stays the plan's), and whether it is held (from touchdown to release).
   std::vector<Eigen::Vector3d> touchdown_anchor;
   std::vector<char> touchdown_anchored;
-  bool estimator_started = false;  ///< the contacts' poses exist (after the first tick)
+  bool estimator_started = false;            ///< the contacts' poses exist (after the first tick)
   std::vector<std::unique_ptr<Task>> tasks;  ///< makeControllerTasks, in QP order
   TaskReferences references;                 ///< what the tasks read this tick
   JointLimits joint_limits;
@@ -83,8 +83,7 @@ struct WholeBodyController::Impl {
          log_qp_status = 0, log_qp_iterations = 0, log_qp_us = 0, log_qp_backend = 0,
          log_qp_fallback = 0, log_safety = 0, log_fault = 0, log_antiwindup = 1,
          log_integral_joint_norm = 0, log_integral_base_norm = 0, log_velocity_error_norm = 0,
-         log_clock_rate = 1,
-         log_tick_us = 0, log_deadline_miss = 0;
+         log_clock_rate = 1, log_tick_us = 0, log_deadline_miss = 0;
   Eigen::MatrixXd log_ratios;   ///< 9 × contacts: desired, reference, measured σ (x, y, z each)
   Eigen::MatrixXd log_contact;  ///< 2 × contacts: enabled, activation
   Eigen::MatrixXd log_wrench_ref, log_wrench_meas;     ///< 6 × contacts, world at the anchor

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string_view>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid {
 

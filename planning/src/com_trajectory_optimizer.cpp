@@ -24,8 +24,7 @@ class Scaling {
   Eigen::VectorXd gradientToY(const Eigen::VectorXd& g) const { return llt_.matrixL().solve(g); }
 
  private:
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
-      llt_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_;
 };
 
 struct Run {
@@ -46,8 +45,8 @@ double nloptCost(unsigned n, const double* y, double* grad, void* data) {
   return c;
 }
 
-void nloptConstraints(unsigned m, double* result, unsigned n, const double* y, double* grad,
-                      void* data) {
+void nloptConstraints(
+    unsigned m, double* result, unsigned n, const double* y, double* grad, void* data) {
   Run& run = *static_cast<Run*>(data);
   const Eigen::VectorXd x = run.scaling->toX(Eigen::Map<const Eigen::VectorXd>(y, n));
   Eigen::VectorXd values;
@@ -104,7 +103,8 @@ nlopt_opt lbfgs(int n, const ComTrajectorySettings& settings) {
 
 // Unconstrained L-BFGS from x, in the scaled variables (NLopt leaves the best point found in y,
 // also when it stops on roundoff).
-nlopt_result solveUnconstrained(Run& run, const ComTrajectorySettings& settings,
+nlopt_result solveUnconstrained(Run& run,
+                                const ComTrajectorySettings& settings,
                                 Eigen::VectorXd& x) {
   Eigen::VectorXd y = run.scaling->toY(x);
   nlopt_opt opt = lbfgs(run.problem->variableCount(), settings);
@@ -117,8 +117,7 @@ nlopt_result solveUnconstrained(Run& run, const ComTrajectorySettings& settings,
 }
 
 // The working set's constraints g ≤ 0 by NLopt's constrained algorithm, from x.
-nlopt_result solveConstrained(Run& run, const ComTrajectorySettings& settings,
-                              Eigen::VectorXd& x) {
+nlopt_result solveConstrained(Run& run, const ComTrajectorySettings& settings, Eigen::VectorXd& x) {
   const int n = run.problem->variableCount();
   using Algorithm = ComTrajectorySettings::ConstrainedAlgorithm;
   const Algorithm a = settings.constrained_algorithm;
@@ -189,8 +188,8 @@ CentroidalReference optimizeComTrajectory(const ContactPlan& plan,
         working.push_back(k);
     std::sort(working.begin(), working.end());
     r = solveConstrained(run, settings, x);
-    local.stop_reason += std::string(", constrained (") + std::to_string(working.size()) +
-                         "): " + resultName(r);
+    local.stop_reason +=
+        std::string(", constrained (") + std::to_string(working.size()) + "): " + resultName(r);
     ok = converged(r);
     ++local.constraint_rounds;
     problem.constraints(x, {}, g);

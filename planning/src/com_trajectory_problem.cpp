@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/planning/feasible_region.hpp"
 
 namespace mcid {
@@ -119,9 +119,8 @@ ComTrajectoryProblem::ComTrajectoryProblem(const ContactPlan& plan,
         r = s.com_regions[k];
       } else {
         const FeasibleRegion fr = computeFeasibleRegion(stance);
-        MCID_THROW_UNLESS(fr.status == RegionStatus::ok, InputError,
-                          "CoM trajectory: phases[", k, "]: no CoM feasible region (",
-                          toString(fr.status), ")");
+        MCID_THROW_UNLESS(fr.status == RegionStatus::ok, InputError, "CoM trajectory: phases[", k,
+                          "]: no CoM feasible region (", toString(fr.status), ")");
         r = fr.vertices;
       }
       // Every edge moved inwards by the margin; an edge that a large margin would turn inside
@@ -266,8 +265,7 @@ void ComTrajectoryProblem::constraints(const Eigen::VectorXd& x,
     if (jacobian != nullptr)
       for (int a = 0; a < axes_; ++a)
         Eigen::Map<Eigen::RowVectorXd>(jacobian + static_cast<std::size_t>(r) * n + a * free_,
-                                       free_) =
-            row.segment(a * count_ + 3, free_).transpose();
+                                       free_) = row.segment(a * count_ + 3, free_).transpose();
   }
 }
 

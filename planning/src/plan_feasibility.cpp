@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/data.hpp"
 #include "mcid/model/dynamics.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/optimization/glpk_lp_solver.hpp"
 #include "mcid/planning/hold_plan.hpp"
@@ -20,8 +20,7 @@ namespace {
 const ContactSurfaceConfig& surfaceOf(const RobotConfig& robot, const ContactPlan& plan, int c) {
   const int s = robot.surfaceIndex(plan.contacts[c].name);
   MCID_THROW_UNLESS(s >= 0, InputError, "plan feasibility: plan '", plan.name, "' uses contact '",
-                    plan.contacts[c].name, "', which is not a surface of robot '", robot.name,
-                    "'");
+                    plan.contacts[c].name, "', which is not a surface of robot '", robot.name, "'");
   return robot.surfaces[static_cast<std::size_t>(s)];
 }
 
@@ -140,8 +139,8 @@ std::vector<PhaseFeasibility> analysePlanFeasibility(const Model& model,
   validatePlan(plan);
   MCID_THROW_UNLESS(model.hasFloatingBase(), InputError,
                     "plan feasibility: the model needs a floating base");
-  MCID_THROW_UNLESS(settings.effort_fraction > 0.0 && settings.effort_fraction <= 1.0,
-                    InputError, "plan feasibility: effort_fraction must be in (0, 1], got ",
+  MCID_THROW_UNLESS(settings.effort_fraction > 0.0 && settings.effort_fraction <= 1.0, InputError,
+                    "plan feasibility: effort_fraction must be in (0, 1], got ",
                     settings.effort_fraction);
   MCID_THROW_UNLESS(settings.margin_sample_period > 0.0, InputError,
                     "plan feasibility: margin_sample_period must be > 0");
@@ -174,8 +173,8 @@ std::vector<PhaseFeasibility> analysePlanFeasibility(const Model& model,
       targets.push_back({model.frameIndex(s.frame), Transform{pc.R_WS, pc.p_WS}});
       surfaces.push_back(std::move(s));
     }
-    const StancePostureResult ik = solveStancePosture(model, q, targets, settings.ik,
-                                                      Eigen::Vector2d(cs.com.head<2>()));
+    const StancePostureResult ik =
+        solveStancePosture(model, q, targets, settings.ik, Eigen::Vector2d(cs.com.head<2>()));
     pf.q = ik.q;
     pf.reached = ik.converged;
     pf.ik_error = ik.max_error;
@@ -229,8 +228,8 @@ std::vector<PhaseFeasibility> analysePlanFeasibility(const Model& model,
       pf.planned_in_pyramids = pf.planned_in_pyramids && inPyramid(stance.contacts[l], f);
     }
     pf.planned = loadOf(model, g, map, planned, f0.z());
-    pf.best = bestLoad(model, g, map, stance.contacts, sigma_z, cs.com, f0,
-                       settings.effort_fraction);
+    pf.best =
+        bestLoad(model, g, map, stance.contacts, sigma_z, cs.com, f0, settings.effort_fraction);
     out.push_back(std::move(pf));
   }
   return out;

@@ -84,7 +84,7 @@ q = [p_B (3); quaternion x, y, z, w (4); joint positions], v = [v_B; ω_B (world
 joint velocities], joints in model order (``joint_names``). With floating_base=False,
 q and v are the joint positions and velocities only.)doc")
       .def(py::init(&loadModel), py::arg("urdf"), py::arg("floating_base") = true,
-           py::arg("gravity") = Eigen::Vector3d(0.0, 0.0, -9.81),
+           py::arg("gravity") = Eigen::Vector3d(0.0, 0.0, -mcid::kDefaultGravity),
            "Reads the URDF file (mcid.ModelError naming the file and element on bad input).")
       .def_property_readonly("name", &Model::name)
       .def_property_readonly("nq", &Model::nq)

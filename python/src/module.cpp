@@ -4,7 +4,7 @@
 #include "bindings.hpp"
 
 #include "mcid/config/paths.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/version.hpp"
 
 namespace py = pybind11;

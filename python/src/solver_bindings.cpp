@@ -8,7 +8,7 @@
 #include <pybind11/stl.h>
 
 #include "mcid/config/stance_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/optimization/dense_qp.hpp"
 #include "mcid/optimization/qp_solver.hpp"
 #include "mcid/planning/feasible_region.hpp"

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "mcid/config/controller_params_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::test {
 
@@ -90,8 +90,8 @@ TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
 TEST(ControllerParamsLoader, EstimatorAnchor) {
   EXPECT_EQ(config::loadControllerParams(config::controllerPresetPath("bipedal")).estimator.anchor,
             ContactAnchor::kPlanned);
-  const ControllerParams p = config::loadControllerParams(
-      writeTempFile("anchor.yaml", "estimator: {anchor: touchdown}"));
+  const ControllerParams p =
+      config::loadControllerParams(writeTempFile("anchor.yaml", "estimator: {anchor: touchdown}"));
   EXPECT_EQ(p.estimator.anchor, ContactAnchor::kTouchdown);
   EXPECT_NE(errorOf("estimator: {anchor: sideways}")
                 .find("estimator.anchor: expected 'planned' or 'touchdown', got 'sideways'"),

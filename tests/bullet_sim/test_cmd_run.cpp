@@ -18,10 +18,16 @@ std::vector<std::string> lines(const std::string& path) {
   return out;
 }
 
-const char* const kStandHoldColumns[] = {
-    "time",          "base_z",           "q_leg_left_4_joint",        "qd_arm_left_1_joint",
-    "tau_torso_1_joint", "tau_friction_head_2_joint", "left_ankle_ft_fz", "right_wrist_ft_tx",
-    "contact_left_sole", "hold_tau_gravity_leg_right_3_joint"};
+const char* const kStandHoldColumns[] = {"time",
+                                         "base_z",
+                                         "q_leg_left_4_joint",
+                                         "qd_arm_left_1_joint",
+                                         "tau_torso_1_joint",
+                                         "tau_friction_head_2_joint",
+                                         "left_ankle_ft_fz",
+                                         "right_wrist_ft_tx",
+                                         "contact_left_sole",
+                                         "hold_tau_gravity_leg_right_3_joint"};
 
 TEST(CmdRun, StandHoldWritesSummaryRunRecordAndHdf5Log) {
   const std::string dir = outDir("stand");
@@ -98,11 +104,11 @@ TEST(CmdRun, MissedCriteriaExitOne) {
 
 TEST(CmdRun, UnexpectedContactsAreInTheSummaryAndCanBeRequired) {
   // TALOS stands with its left upper arm 3 mm into a wall (the arm is 0.5024 m out at y).
-  const std::string yaml =
-      "robot: " + sourceRoot() + "/config/robots/talos.yaml\n" +
-      "world: {type: flat, boxes: [{name: wall, size: [1, 0.1, 0.3], position: [0, 0.5494, 1.1]}]}\n"
-      "controller: {type: hold, support_surfaces: [left_sole, right_sole]}\n"
-      "duration: 0.3\ncriteria: {min_metrics: {unexpected_contacts: 1}}\n";
+  const std::string yaml = "robot: " + sourceRoot() + "/config/robots/talos.yaml\n" +
+                           "world: {type: flat, boxes: [{name: wall, size: [1, 0.1, 0.3], "
+                           "position: [0, 0.5494, 1.1]}]}\n"
+                           "controller: {type: hold, support_surfaces: [left_sole, right_sole]}\n"
+                           "duration: 0.3\ncriteria: {min_metrics: {unexpected_contacts: 1}}\n";
   const std::string file = writeTempFile("wall.yaml", yaml);
   const std::string dir = outDir("wall");
   const auto r = runMcid("run " + file + " --out " + dir);

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "mcid/bullet_sim/log_file.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::test {
 namespace {

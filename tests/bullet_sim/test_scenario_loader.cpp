@@ -9,7 +9,7 @@
 #include "mcid/config/paths.hpp"
 #include "mcid/config/plant_config_loader.hpp"
 #include "mcid/config/scenario_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::test {
 namespace {
@@ -100,7 +100,8 @@ TEST(ScenarioLoader, BadFilesNameTheKeyPath) {
       {base + "world: {type: scaffold, scaffold: {widht: 1}}\n",
        "world.scaffold.widht: unknown key"},
       {base + "world: no_such_world.yaml\n", "world: world file not found"},
-      {base + "world: {obstacle_friction: -1}\n", "world.obstacle_friction: expected a number >= 0"},
+      {base + "world: {obstacle_friction: -1}\n",
+       "world.obstacle_friction: expected a number >= 0"},
       {base + "world: {type: uneven, uneven: {entrance: maybe}}\n", "world.uneven.entrance"},
       {base + "criteria: {min_metrics: [1]}\n",
        "criteria.min_metrics: expected a map metric name -> smallest required value"},

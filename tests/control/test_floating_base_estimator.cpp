@@ -11,15 +11,15 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "mcid/bullet_sim/rigid_contact_plant.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/control/floating_base_estimator.hpp"
 #include "mcid/control/joint_hold_controller.hpp"
 #include "mcid/control/tilt_observer.hpp"
-#include "mcid/model/kinematics.hpp"
 #include "mcid/model/frames.hpp"
+#include "mcid/model/kinematics.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
+#include "mcid/testing/rigid_contact_plant.hpp"
 
 namespace mcid::test {
 namespace {
@@ -33,15 +33,15 @@ Eigen::Matrix3d rotationOf(const Eigen::VectorXd& q) {
 
 /// The worst estimation errors over a run, after the first `settle` seconds.
 struct EstimationErrors {
-  double tilt = 0.0;              ///< rad, angle between the estimated and true vertical
-  double yaw = 0.0;               ///< rad
-  double position = 0.0;          ///< m, base origin
-  double linear_velocity = 0.0;   ///< m/s
-  double angular_velocity = 0.0;  ///< rad/s, world frame
+  double tilt = 0.0;                   ///< rad, angle between the estimated and true vertical
+  double yaw = 0.0;                    ///< rad
+  double position = 0.0;               ///< m, base origin
+  double linear_velocity = 0.0;        ///< m/s
+  double angular_velocity = 0.0;       ///< rad/s, world frame
   double body_angular_velocity = 0.0;  ///< rad/s, base frame (what the gyro gives)
-  double joints = 0.0;            ///< rad and rad/s
-  double true_motion = 0.0;       ///< m, how far the true base moved (the test is not trivial)
-  double true_yaw_change = 0.0;   ///< rad
+  double joints = 0.0;                 ///< rad and rad/s
+  double true_motion = 0.0;            ///< m, how far the true base moved (the test is not trivial)
+  double true_yaw_change = 0.0;        ///< rad
 };
 
 class EstimatorOnRigidPlant : public ::testing::Test {
@@ -50,7 +50,8 @@ class EstimatorOnRigidPlant : public ::testing::Test {
   static constexpr double kStartYaw = 0.3;
 
   EstimatorOnRigidPlant()
-      : robot_(config::loadRobotConfig(std::string(MCID_SOURCE_ROOT) + "/config/robots/jvrc1.yaml")),
+      : robot_(
+            config::loadRobotConfig(std::string(MCID_SOURCE_ROOT) + "/config/robots/jvrc1.yaml")),
         model_(buildModelFromUrdf(robot_.urdf_path)) {}
 
   /// Runs `seconds` with the pelvis pushed by `force(t)` (world frame, N).
@@ -116,9 +117,9 @@ class EstimatorOnRigidPlant : public ::testing::Test {
       e.linear_velocity = std::max(e.linear_velocity, (v_hat.head<3>() - v.head<3>()).norm());
       e.angular_velocity =
           std::max(e.angular_velocity, (v_hat.segment<3>(3) - v.segment<3>(3)).norm());
-      e.body_angular_velocity =
-          std::max(e.body_angular_velocity, (R_hat.transpose() * v_hat.segment<3>(3) -
-                                             R.transpose() * v.segment<3>(3)).norm());
+      e.body_angular_velocity = std::max(
+          e.body_angular_velocity,
+          (R_hat.transpose() * v_hat.segment<3>(3) - R.transpose() * v.segment<3>(3)).norm());
       e.joints = std::max({e.joints, (q_hat.tail(nj) - q.tail(nj)).cwiseAbs().maxCoeff(),
                            (v_hat.tail(nj) - v.tail(nj)).cwiseAbs().maxCoeff()});
     }
@@ -142,13 +143,13 @@ TEST_F(EstimatorOnRigidPlant, IsExactAtRestOnATiltedStance) {
 TEST_F(EstimatorOnRigidPlant, TracksTheSwayingBaseFromEncodersImuAndSoles) {
   const EstimationErrors e = run(YawSource::kPlan, 4.0, 0.5);
   ASSERT_GT(e.true_motion, 0.01) << "the push must move the base";
-  EXPECT_LT(e.tilt, 2e-3);               // rad
+  EXPECT_LT(e.tilt, 2e-3);  // rad
   // m: eq. 13 with the estimated tilt and the plan's yaw, off by what the base turned (1.6e-2 rad
   // here) times the soles' lever arm
   EXPECT_LT(e.position, 5e-3);
-  EXPECT_LT(e.linear_velocity, 1e-2);    // m/s
-  EXPECT_LT(e.body_angular_velocity, 1e-9);  // the gyro, rotated by the encoders' kinematics
-  EXPECT_LT(e.joints, 1e-12);            // encoders passed through
+  EXPECT_LT(e.linear_velocity, 1e-2);          // m/s
+  EXPECT_LT(e.body_angular_velocity, 1e-9);    // the gyro, rotated by the encoders' kinematics
+  EXPECT_LT(e.joints, 1e-12);                  // encoders passed through
   EXPECT_LT(e.yaw, e.true_yaw_change + 1e-9);  // the plan's yaw: off by what the base turned
 }
 

@@ -17,11 +17,11 @@
 #include "mcid/bullet_sim/closed_loop.hpp"
 #include "mcid/bullet_sim/initial_configuration.hpp"
 #include "mcid/bullet_sim/plant.hpp"
-#include "mcid/bullet_sim/tick_benchmark.hpp"
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/plan_loader.hpp"
 #include "mcid/config/scenario_loader.hpp"
+#include "mcid/testing/tick_benchmark.hpp"
 
 namespace mcid::test {
 namespace {
@@ -72,8 +72,7 @@ TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
   }
   counting.armed = true;
   std::size_t loop_allocations = 0;
-  long ticks = 0, held = 0, caught_up = 0, swinging = 0, switches = 0, not_ok = 0,
-       over_budget = 0;
+  long ticks = 0, held = 0, caught_up = 0, swinging = 0, switches = 0, not_ok = 0, over_budget = 0;
   const auto& names = loop.registry().names();
   auto column = [&](const std::string& n) {
     return static_cast<int>(std::find(names.begin(), names.end(), n) - names.begin());
@@ -117,10 +116,9 @@ TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
 
 TEST(TickNoAlloc, FourContacts) {
   const StandingSetup setup;  // model and robot
-  TickBenchSetup s = makeTickBenchSetup(setup.model, setup.robot,
-                                        config::loadControllerParams(
-                                            config::controllerPresetPath("multi_contact")),
-                                        4, 3.0);
+  TickBenchSetup s = makeTickBenchSetup(
+      setup.model, setup.robot,
+      config::loadControllerParams(config::controllerPresetPath("multi_contact")), 4, 3.0);
   for (int i = 0; i < 200; ++i) s.tick();
   std::size_t allocations = 0;
   for (int i = 0; i < 1000; ++i) {
@@ -139,12 +137,11 @@ TEST(TickNoAlloc, TheSafeCommandPaths) {
   const StandingSetup setup(5.0);
   // Measurement faults of every kind, and a QP the active-set solver cannot solve (an absurd
   // self-collision damper makes it infeasible; Ipopt, which allocates, is not in the chain).
-  ControllerParams params;
+  ControllerParams params = StandingSetup::defaultParams();
   params.qp.solver = "active-set";
   auto c = setup.controller(params);
   RigidContactPlant plant(setup.model, setup.robot, setup.q0, {"left_sole", "right_sole"});
-  RobotMeasurements m(setup.model.jointCount(),
-                      static_cast<int>(setup.robot.force_sensors.size()));
+  RobotMeasurements m(setup.model.jointCount(), static_cast<int>(setup.robot.force_sensors.size()));
   ControllerOutput out(setup.model.jointCount());
   plant.measure(m);
   c->start(m);

@@ -17,11 +17,29 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/build" RESULT_VARI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the downstream project failed (${rc})")
 endif()
-execute_process(COMMAND "${WORK_DIR}/build/downstream" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-message(STATUS "${out}")
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the downstream executable failed (${rc})")
-endif()
+foreach(exe downstream robot_side solver_only)
+  execute_process(COMMAND "${WORK_DIR}/build/${exe}" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  message(STATUS "${out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the downstream executable ${exe} failed (${rc})")
+  endif()
+endforeach()
+
+# What the executables load (the whole shared-library closure): a robot-side controller loads no
+# Bullet and no simulator, the solver library no rigid-body model.
+function(expect_not_loaded exe)
+  execute_process(COMMAND ldd "${WORK_DIR}/build/${exe}" RESULT_VARIABLE rc OUTPUT_VARIABLE libs)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ldd ${exe} failed (${rc})")
+  endif()
+  foreach(forbidden IN LISTS ARGN)
+    if(libs MATCHES "${forbidden}")
+      message(FATAL_ERROR "${exe} loads a library matching '${forbidden}':\n${libs}")
+    endif()
+  endforeach()
+endfunction()
+expect_not_loaded(robot_side "[Bb]ullet" "mcid_bullet_sim" "mcid_testing")
+expect_not_loaded(solver_only "mcid_model" "urdfdom" "mcid_planning" "mcid_control")
 
 # examples/ (issue 14.5): the numbered programs, built and run against the same install; the
 # README's "Using mcid from CMake" snippets are example 04's code.

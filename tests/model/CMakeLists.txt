@@ -17,3 +17,4 @@ mcid_add_test(test_collision_extent SOURCES test_collision_extent.cpp LIBS mcid_
 mcid_add_test(test_model_no_alloc SOURCES test_model_no_alloc.cpp LIBS mcid_model_test_utils)
 mcid_add_test(test_model_cli SOURCES test_model_cli.cpp
               LIBS mcid_model_test_utils nlohmann_json::nlohmann_json LABELS cli)
+mcid_add_test(test_spatial SOURCES test_spatial.cpp LIBS mcid::model)

@@ -2,13 +2,12 @@
 // boxes (axis-aligned and tilted), spheres and cylinders, and on TALOS (mirror symmetry).
 #include <cmath>
 
+#include "model_test_utils.hpp"
 #include <gtest/gtest.h>
 
-#include "model_test_utils.hpp"
-
+#include "mcid/core/errors.hpp"
 #include "mcid/model/collision_extent.hpp"
 #include "mcid/model/configuration.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
@@ -19,11 +18,14 @@ namespace {
 Model oneShape(const std::string& collision) {
   const std::string xml = R"(<robot name="shape"><link name="base">
     <inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision>)" + collision + R"(</collision></link></robot>)";
+    <collision>)" + collision +
+                          R"(</collision></link></robot>)";
   return buildModelFromUrdfString(xml, "shape.urdf", UrdfOptions{false});
 }
 
-SlabExtent extentOf(const Model& m, double z0, double z1,
+SlabExtent extentOf(const Model& m,
+                    double z0,
+                    double z1,
                     const Eigen::Vector3d& d = Eigen::Vector3d::UnitY()) {
   Data data(m);
   forwardKinematics(m, data, neutralConfiguration(m));
@@ -31,7 +33,8 @@ SlabExtent extentOf(const Model& m, double z0, double z1,
 }
 
 TEST(CollisionExtent, AxisAlignedBoxIsItsHalfWidthInsideAndEmptyOutside) {
-  const Model m = oneShape(R"(<origin xyz="0 0.1 1"/><geometry><box size="0.2 0.4 0.6"/></geometry>)");
+  const Model m =
+      oneShape(R"(<origin xyz="0 0.1 1"/><geometry><box size="0.2 0.4 0.6"/></geometry>)");
   const SlabExtent e = extentOf(m, 0.9, 1.0);
   ASSERT_FALSE(e.empty);
   EXPECT_NEAR(e.min, -0.1, 1e-12);

@@ -9,8 +9,8 @@
 #include "model_test_utils.hpp"
 #include <gtest/gtest.h>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/dynamics.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/model/urdf_parser.hpp"

@@ -3,15 +3,15 @@
 // (checked here independently of the LP), and the figures docs/control.md states: on the paper's
 // 45° plates no internal force lets TALOS's 8 N·m wrists carry Table 3's ratios, on the level
 // plates of multi_contact_level.yaml even the force-distribution task's own wrenches fit.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "mcid/config/paths.hpp"
 #include "mcid/config/plan_loader.hpp"
 #include "mcid/config/robot_config_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/spatial.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
@@ -113,10 +113,12 @@ TEST(PlanFeasibility, JvrcWristsCarryTheRatiosOnThePaperPlates) {
     EXPECT_TRUE(p.reached) << "phase " << p.phase << ": " << p.ik_error;
     expectEquilibriumWithTheShares(a, p);
     EXPECT_LT(p.best.worst_ratio, 0.7) << "phase " << p.phase;
-    for (int j = 0; j < a.model.jointCount(); ++j)
-      if (a.model.jointNames()[j].find("WRIST") != std::string::npos)
+    for (int j = 0; j < a.model.jointCount(); ++j) {
+      if (a.model.jointNames()[j].find("WRIST") != std::string::npos) {
         EXPECT_LT(std::abs(p.best.torque[j]) / a.model.effortLimits()[j], 0.15)
             << a.model.jointNames()[j] << ", phase " << p.phase;
+      }
+    }
     EXPECT_GE(p.com_margin, 0.08) << "phase " << p.phase;
   }
 }

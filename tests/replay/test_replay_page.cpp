@@ -11,7 +11,7 @@
 
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/config/robot_config_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 #include "mcid/replay/replay_page.hpp"

@@ -11,9 +11,9 @@
 
 #include "cli_runner.hpp"
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "mcid/bullet_sim/log_file.hpp"
-#include <unistd.h>
 
 namespace mcid::test {
 

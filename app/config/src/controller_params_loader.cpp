@@ -6,7 +6,7 @@
 #include "yaml_node.hpp"
 
 #include "mcid/config/paths.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::config {
 
@@ -233,7 +233,8 @@ ControllerParams readControllerParams(const YamlNode& root) {
     const std::string anchor = e.getString("anchor", touchdown ? "touchdown" : "planned");
     if (anchor != "planned" && anchor != "touchdown")
       e["anchor"].fail("expected 'planned' or 'touchdown', got '" + anchor + "'");
-    p.estimator.anchor = anchor == "touchdown" ? ContactAnchor::kTouchdown : ContactAnchor::kPlanned;
+    p.estimator.anchor =
+        anchor == "touchdown" ? ContactAnchor::kTouchdown : ContactAnchor::kPlanned;
   }
   if (root.has("joint_limits")) {
     const YamlNode j = root["joint_limits"];

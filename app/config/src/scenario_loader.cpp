@@ -11,7 +11,7 @@
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::config {
 
@@ -62,14 +62,14 @@ void readUneven(const YamlNode& n, UnevenParams& p) {
 }
 
 void readGuardrail(const YamlNode& n, GuardrailParams& p) {
-  n.allowOnly({"contact_x", "contact_y", "contact_z", "slope_deg", "y_min", "y_max",
-               "plate_width", "plate_thickness", "rail_thickness", "post_spacing",
-               "plate_friction"});
+  n.allowOnly({"contact_x", "contact_y", "contact_z", "slope_deg", "y_min", "y_max", "plate_width",
+               "plate_thickness", "rail_thickness", "post_spacing", "plate_friction"});
   p.contact_x = n.getDouble("contact_x", p.contact_x);
   p.contact_y = n.getDouble("contact_y", p.contact_y);
   p.contact_z = positive(n, "contact_z", p.contact_z);
   p.slope_deg = n.getDouble("slope_deg", p.slope_deg);
-  if (!(p.slope_deg >= 0.0 && p.slope_deg < 90.0)) n["slope_deg"].fail("expected a slope in [0, 90) degrees");
+  if (!(p.slope_deg >= 0.0 && p.slope_deg < 90.0))
+    n["slope_deg"].fail("expected a slope in [0, 90) degrees");
   p.y_min = n.getDouble("y_min", p.y_min);
   p.y_max = n.getDouble("y_max", p.y_max);
   if (p.y_max <= p.y_min) n.fail("expected y_max > y_min");
@@ -94,8 +94,8 @@ StaticBox readBox(const YamlNode& n, double default_friction) {
 }
 
 void readWorldMap(const YamlNode& n, WorldConfig& w) {
-  n.allowOnly({"type", "floor_friction", "obstacle_friction", "scaffold", "uneven", "guardrail",
-               "boxes"});
+  n.allowOnly(
+      {"type", "floor_friction", "obstacle_friction", "scaffold", "uneven", "guardrail", "boxes"});
   const std::string type = n.getString("type", "flat");
   if (type == "flat")
     w.kind = WorldKind::Flat;
@@ -210,7 +210,7 @@ void readWbcController(const YamlNode& n,
     c.plan_first_phase = n.getInt("plan_first_phase", 0);
     if (c.plan_first_phase < 0) n["plan_first_phase"].fail("expected an integer >= 0");
   }
-  c.support_surfaces = {"left_sole", "right_sole"};
+  c.support_surfaces = robot.footSurfaces();
   if (n.has("support_surfaces"))
     c.support_surfaces = readSurfaceNames(n["support_surfaces"], robot);
   if (n.has("ratios")) {

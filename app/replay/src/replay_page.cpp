@@ -17,7 +17,7 @@
 
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/config/scenario_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/model/mesh.hpp"

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid {
 

@@ -13,7 +13,7 @@
 #include "mcid/control/controller_params.hpp"
 #include "mcid/control/joint_hold_controller.hpp"
 #include "mcid/control/whole_body_controller.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
 #include "mcid/planning/hold_plan.hpp"

@@ -19,17 +19,19 @@ namespace mcid {
 struct UnexpectedContactRecord {
   std::string link;                    ///< the model body (URDF link) touched
   std::vector<std::string> obstacles;  ///< the world boxes it touched, in order of first touch
-  int episodes = 0;           ///< separate contacts: apart by more than the episode gap
-  double first_time = 0.0;    ///< s
-  double last_time = 0.0;     ///< s
-  double impulse = 0.0;       ///< N·s: the time integral of the summed |f| of its contact points
-  double max_force = 0.0;     ///< N: the largest summed |f| of one step
+  int episodes = 0;                    ///< separate contacts: apart by more than the episode gap
+  double first_time = 0.0;             ///< s
+  double last_time = 0.0;              ///< s
+  double impulse = 0.0;    ///< N·s: the time integral of the summed |f| of its contact points
+  double max_force = 0.0;  ///< N: the largest summed |f| of one step
 };
 
 class UnexpectedContactMonitor {
  public:
   /// `episode_gap`: s without contact that separate two episodes of the same link.
-  UnexpectedContactMonitor(const Model& model, const WorldGeometry& world, double episode_gap = 0.05);
+  UnexpectedContactMonitor(const Model& model,
+                           const WorldGeometry& world,
+                           double episode_gap = 0.05);
 
   /// After a plant step of `dt` s that ended at `state.time`. Allocation-free, except the first
   /// time a link touches an obstacle.
@@ -45,8 +47,8 @@ class UnexpectedContactMonitor {
   // The run so far.
   int episodes() const;
   double firstTime() const { return first_time_; }  ///< s, -1: none yet
-  double impulse() const;                            ///< N·s, every link
-  double maxForce() const;                           ///< N, the largest of any link
+  double impulse() const;                           ///< N·s, every link
+  double maxForce() const;                          ///< N, the largest of any link
   /// The links that had an unexpected contact, in order of their first.
   std::vector<UnexpectedContactRecord> records() const;
 

@@ -1,13 +1,15 @@
 #pragma once
 // Parameters of the floating-base estimation (floating_base_estimator.hpp, tilt_observer.hpp).
 
+#include "mcid/core/constants.hpp"
+
 namespace mcid {
 
 struct TiltObserverParams {
   double alpha1 = 10.0;  ///< 1/s: damping of the velocity error (2 ζ ω_n)
   double alpha2 = 25.0;  ///< 1/s²: stiffness of the velocity error (ω_n²)
   double gamma = 10.0;   ///< 1/s: rate at which x̂2 follows x̂2′ on the sphere
-  double gravity = 9.81;
+  double gravity = kDefaultGravity;
 };
 
 /// Where eq. 13 anchors a contact: the paper's planned position p_l^d, or (horizontally) the
@@ -21,8 +23,8 @@ struct FloatingBaseEstimatorParams {
   /// Where the base yaw comes from. kPlan: the plan's (section 2.4: the tilt observer sees roll
   /// and pitch only, the desired yaw stands for the rest). kGyro: the plan's at start, then the
   /// IMU's angular velocity about the vertical integrated (a robot whose pelvis yaws against
-  /// its planted feet, as JVRC-1's does in the weight transfers, otherwise turns unseen; a gyro
-  /// bias b drifts it by b per second). docs/your_robot.md.
+  /// its planted feet in the weight transfers otherwise turns unseen; a gyro bias b drifts it
+  /// by b per second). docs/your_robot.md.
   enum class YawSource { kPlan, kGyro };
   YawSource yaw_source = YawSource::kPlan;
   ContactAnchor anchor = ContactAnchor::kPlanned;

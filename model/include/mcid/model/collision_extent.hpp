@@ -13,16 +13,16 @@ namespace mcid {
 /// The extent of the robot along a horizontal `direction` (world, unit, z component 0) of the
 /// part of its collision shapes that lies in the slab z_min <= z <= z_max (world).
 struct SlabExtent {
-  bool empty = true;                  ///< no shape reaches into the slab
-  double min = 0.0, max = 0.0;        ///< m along `direction`
+  bool empty = true;                       ///< no shape reaches into the slab
+  double min = 0.0, max = 0.0;             ///< m along `direction`
   BodyIndex min_body = -1, max_body = -1;  ///< the bodies that reach min and max
-  int skipped_meshes = 0;             ///< mesh shapes, which carry no geometry here
+  int skipped_meshes = 0;                  ///< mesh shapes, which carry no geometry here
   double width() const { return empty ? 0.0 : max - min; }
 };
 
 /// Boxes and spheres exactly; cylinders as inscribed 64-gon prisms (their surface at most
-/// 0.12 % of the radius inside the true one). Needs forwardKinematics(model, data, q) first. Throws InputError unless
-/// z_min <= z_max and `direction` is a horizontal unit vector.
+/// 0.12 % of the radius inside the true one). Needs forwardKinematics(model, data, q) first. Throws
+/// InputError unless z_min <= z_max and `direction` is a horizontal unit vector.
 SlabExtent collisionExtentInSlab(const Model& model,
                                  const Data& data,
                                  double z_min,

@@ -30,7 +30,7 @@ struct TriangleMesh {
 TriangleMesh readMesh(const std::string& path);
 
 /// Reads a convex-hull point file: a line with the dimension (3), a line whose first number is
-/// the point count N, then N lines "x y z" (qhull's output, e.g. JVRC-1's convex/*-ch.txt);
+/// the point count N, then N lines "x y z" (qhull's output, e.g. a robot's convex/*-ch.txt);
 /// anything after the N points (facets) is ignored.
 std::vector<Eigen::Vector3d> readPointsFile(const std::string& path);
 

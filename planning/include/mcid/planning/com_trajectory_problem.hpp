@@ -38,11 +38,11 @@ struct ComTrajectorySettings {
   double relative_tolerance = 1e-12;  ///< optimiser stop: relative change of the cost
   int max_evaluations = 20000;        ///< per optimiser run
   int lbfgs_memory = 30;
-  bool optimise_height = true;  ///< c_z is a variable (else: the plan's height profile)
-  double height_weight = 1.0;   ///< w_z above (1/s of ZMP error² per height error²)
-  double constraint_period = 0.02;    ///< s between constraint samples
-  double zmp_margin = 0.0;            ///< m the ZMP keeps inside the support region
-  double min_pendulum_height = 0.1;   ///< m (validatePlan's bound on the plan's heights)
+  bool optimise_height = true;       ///< c_z is a variable (else: the plan's height profile)
+  double height_weight = 1.0;        ///< w_z above (1/s of ZMP error² per height error²)
+  double constraint_period = 0.02;   ///< s between constraint samples
+  double zmp_margin = 0.0;           ///< m the ZMP keeps inside the support region
+  double min_pendulum_height = 0.1;  ///< m (validatePlan's bound on the plan's heights)
   /// m: ≥ 0 constrains the CoM to each phase's CoM feasible region shrunk by this margin;
   /// negative (default) leaves the CoM free (a walk's CoM leaves the single-support foot).
   double com_region_margin = -1.0;

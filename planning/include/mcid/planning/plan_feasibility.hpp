@@ -35,7 +35,7 @@
 namespace mcid {
 
 struct PlanFeasibilitySettings {
-  double effort_fraction = 1.0;  ///< share of each rated effort available (region and LPs)
+  double effort_fraction = 1.0;        ///< share of each rated effort available (region and LPs)
   double margin_sample_period = 0.02;  ///< s: CoM samples checked against the phase's region
   StancePostureSettings ik;            ///< tolerance etc. of the stance IK
 };
@@ -56,12 +56,12 @@ struct PhaseFeasibility {
   std::vector<int> contacts;  ///< plan contact indices active in the phase (phase order)
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< planned CoM at the phase end
   Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();
-  Eigen::VectorXd q;           ///< the stance IK's posture
-  bool reached = false;        ///< the IK met its tolerance
-  double ik_error = 0.0;       ///< worst pose (m or rad) / CoM (m) error left
-  double joint_range_margin = 0.0;  ///< smallest distance of a joint to its range limit (rad)
-  int joint_range_joint = -1;       ///< that joint
-  FeasibleRegion region;            ///< torque-limited CoM feasible region at q
+  Eigen::VectorXd q;                  ///< the stance IK's posture
+  bool reached = false;               ///< the IK met its tolerance
+  double ik_error = 0.0;              ///< worst pose (m or rad) / CoM (m) error left
+  double joint_range_margin = 0.0;    ///< smallest distance of a joint to its range limit (rad)
+  int joint_range_joint = -1;         ///< that joint
+  FeasibleRegion region;              ///< torque-limited CoM feasible region at q
   double friction_region_area = 0.0;  ///< the same contacts without the torque rows (m²)
   double com_margin = 0.0;  ///< min over the phase's CoM samples of the signed distance inside
                             ///< `region` (m, negative outside)
