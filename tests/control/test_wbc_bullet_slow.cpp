@@ -33,22 +33,30 @@ TEST(WbcBulletSlow, StandsTwentySeconds) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NEAR(run.summary["sim_time"].get<double>(), 20.0, 1e-6);
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
+  // The README's figures: drift 1.3 cm, tilt 0.8°.
+  EXPECT_LE(run.metric("max_base_drift"), 0.015);
+  EXPECT_LE(run.metric("max_tilt_deg"), 1.0);
   RecordProperty("max_base_drift", ::testing::PrintToString(run.metric("max_base_drift")));
 }
 
 TEST(WbcBulletSlow, SurvivesTheIssuesPushesAtTheWaist) {
-  // 0.1 s at t = 5 s: 150 N sideways both ways, 120 N forward and backward.
-  for (const auto& [force, run] : pushedRuns(
-           "stand.yaml", 5.0, {"0,150,0", "0,-150,0", "120,0,0", "-120,0,0"}, "--duration 10")) {
+  // 0.1 s at t = 5 s: the README's 300 N sideways both ways and 325 N forward and backward
+  // (the issue asked for 150 N and 120 N; 340 N sideways and 350 N forward or backward fall).
+  // The base moves up to 10 cm under them, the unpushed stand's drift criterion: the runs allow
+  // 15 cm and the test holds the README's "up to 10 cm".
+  for (const auto& [force, run] :
+       pushedRuns("stand.yaml", 5.0, {"0,300,0", "0,-300,0", "325,0,0", "-325,0,0"},
+                  "--duration 10 --set criteria.max_base_drift=0.15")) {
     EXPECT_EQ(run.exit_code, 0) << force << ": " << run.output;
     EXPECT_EQ(run.summary["fell"], false) << force;
+    EXPECT_LE(run.metric("max_base_drift"), 0.105) << force;
   }
 }
 
 TEST(WbcBulletSlow, ShiftsTheWeightByTheRatios) {
   const ScenarioRun run = runScenario("weight_shift.yaml", "weight_shift");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_LE(run.metric("ratio_error_steady_max"), 0.05);
+  EXPECT_LE(run.metric("ratio_error_steady_max"), 0.045);  // README: 0.037
   RecordProperty("ratio_error_steady_max",
                  ::testing::PrintToString(run.metric("ratio_error_steady_max")));
 }
@@ -57,7 +65,7 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   const ScenarioRun run = runScenario("flat_walk.yaml", "flat_walk");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.05);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.012);  // README: 0.9 cm
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
@@ -101,9 +109,18 @@ TEST(WbcBulletSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {
   const ScenarioRun run = runScenario("stand_multi_contact.yaml", "stand_multi_contact");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
-  EXPECT_LE(run.metric("max_base_drift"), 0.02);
-  // Each palm carries its ratio (σ_z = 0.1) of the weight, measured by its wrist F/T sensor.
+  // The README's figures: base drift 6 mm, final CoM 2.2 mm from the plan.
+  EXPECT_LE(run.metric("max_base_drift"), 0.008);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.003);
+  // Each palm carries its ratio (σ_z = 0.1) of the weight, measured by its wrist F/T sensor, and
+  // each sole its 0.4 (README: palms 0.077 / 0.091, soles 0.41 / 0.43).
   const RunLog log = run.log();
+  for (const std::string sole : {"left_sole", "right_sole"}) {
+    const auto& measured = log[sole + "_ratio_meas_z"];
+    double sum = 0.0;
+    for (std::size_t i = log.rows() / 2; i < log.rows(); ++i) sum += measured[i];
+    EXPECT_NEAR(sum / static_cast<double>(log.rows() - log.rows() / 2), 0.4, 0.035) << sole;
+  }
   for (const std::string palm : {"left_palm", "right_palm"}) {
     const auto& measured = log[palm + "_ratio_meas_z"];
     const auto& contact = log["contact_" + palm];
@@ -118,11 +135,19 @@ TEST(WbcBulletSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {
 }
 
 TEST(WbcBulletSlow, QuadrupleSupportSurvivesPushesAtTheWaist) {
+  // 150 N each way: the base comes back within 5 cm. The README's figures: no fall at 400 N
+  // sideways both ways and forward, 300 N backward (-400 N pulls the palms off the plates).
   for (const auto& [force, run] :
        pushedRuns("stand_multi_contact.yaml", 4.0, {"0,150,0", "0,-150,0", "150,0,0", "-150,0,0"},
                   "--duration 8")) {
     EXPECT_EQ(run.summary["fell"], false) << force << ": " << run.output;
     EXPECT_LE(run.metric("max_base_drift"), 0.05) << force;
+  }
+  for (const auto& [force, run] :
+       pushedRuns("stand_multi_contact.yaml", 4.0, {"0,400,0", "0,-400,0", "400,0,0", "-300,0,0"},
+                  "--duration 8")) {
+    EXPECT_EQ(run.summary["fell"], false) << force << ": " << run.output;
+    EXPECT_LE(run.metric("max_base_drift"), 0.1) << force;  // 0.09 measured at ±400 N sideways
   }
 }
 
