@@ -24,5 +24,6 @@ mcid_add_module(control
     src/dcm_balance.cpp
     src/anti_windup.cpp
     src/torque_law.cpp
+    src/integral_loop_gain.cpp
     src/joint_hold_controller.cpp
   PUBLIC_DEPS mcid::model mcid::optimization mcid::planning)

@@ -4,7 +4,31 @@
 
 namespace mcid {
 
-TorqueLaw::TorqueLaw(const TorqueLawParams& params, int nv, BaseKind base)
+Eigen::VectorXd jointRotorInertia(const Model& model, const TorqueLawParams& params) {
+  const int nj = model.jointCount();
+  Eigen::VectorXd j_r = Eigen::VectorXd::Constant(nj, params.rotor_inertia);
+  for (const auto& [pattern, value] : params.rotor_inertia_joints) {
+    MCID_THROW_UNLESS(value >= 0.0, InputError, "torque law: rotor inertia of '", pattern,
+                      "' must be >= 0, got ", value);
+    const bool prefix = !pattern.empty() && pattern.back() == '*';
+    const std::string stem = prefix ? pattern.substr(0, pattern.size() - 1) : pattern;
+    bool matched = false;
+    for (int j = 0; j < nj; ++j) {
+      const std::string& name = model.jointNames()[j];
+      if (prefix ? name.rfind(stem, 0) != 0 : name != stem) continue;
+      j_r[j] = value;
+      matched = true;
+    }
+    MCID_THROW_UNLESS(matched, InputError, "torque law: rotor_inertia_joints: no joint '", pattern,
+                      "' in model '", model.name(), "'");
+  }
+  return j_r;
+}
+
+TorqueLaw::TorqueLaw(const TorqueLawParams& params,
+                     int nv,
+                     BaseKind base,
+                     const Eigen::VectorXd& joint_rotor_inertia)
     : params_(params),
       alpha_r_(Eigen::VectorXd::Zero(nv)),
       s_(Eigen::VectorXd::Zero(nv)),
@@ -14,6 +38,13 @@ TorqueLaw::TorqueLaw(const TorqueLawParams& params, int nv, BaseKind base)
       actuated_offset_(base == BaseKind::kFloating ? 6 : 0) {
   MCID_THROW_UNLESS(params.lambda > 0.0, InputError, "torque law: lambda must be > 0, got ",
                     params.lambda);
+  const int nj = nv - actuated_offset_;
+  if (joint_rotor_inertia.size() == 0) {
+    rotor_inertia_ = Eigen::VectorXd::Constant(nj, params.rotor_inertia);
+  } else {
+    MCID_CHECK_SIZE("torque law: joint rotor inertia", joint_rotor_inertia.size(), nj);
+    rotor_inertia_ = joint_rotor_inertia;
+  }
 }
 
 void TorqueLaw::reset(const Eigen::Ref<const Eigen::VectorXd>& velocity) {
@@ -39,8 +70,7 @@ void TorqueLaw::computeIntegralTerm(const Eigen::Ref<const Eigen::MatrixXd>& M,
     gain_.diagonal() += params_.lambda * M.diagonal();
   else
     gain_ += params_.lambda * M;
-  const Eigen::Index nj = gain_.rows() - actuated_offset_;
-  gain_.diagonal().tail(nj).array() += params_.lambda * params_.rotor_inertia;
+  gain_.diagonal().tail(rotor_inertia_.size()) += params_.lambda * rotor_inertia_;
   integral_term_.noalias() = gain_ * s_;  // eq. 23
   epsilon_ = anti_windup.apply(integral_term_);
   if (epsilon_ > 1.0 && anti_windup.params().rescale_velocity_error) {

@@ -1,6 +1,8 @@
 mcid_add_test(test_dcm_balance SOURCES test_dcm_balance.cpp LIBS mcid::control)
 mcid_add_test(test_anti_windup SOURCES test_anti_windup.cpp LIBS mcid::control)
 mcid_add_test(test_torque_law SOURCES test_torque_law.cpp LIBS mcid::control)
+mcid_add_test(test_integral_loop_gain SOURCES test_integral_loop_gain.cpp
+              LIBS mcid::control mcid::testing mcid::config)
 mcid_add_test(test_tilt_observer SOURCES test_tilt_observer.cpp LIBS mcid::control)
 mcid_add_test(test_measurement_check SOURCES test_measurement_check.cpp LIBS mcid::control)
 mcid_add_test(test_tasks_fd SOURCES test_tasks_fd.cpp LIBS mcid::control)

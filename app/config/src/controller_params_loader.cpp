@@ -134,7 +134,7 @@ void readTasks(const YamlNode& n, ControllerParams& p) {
 }
 
 void readTorqueLaw(const YamlNode& n, TorqueLawParams& p) {
-  n.allowOnly({"gain", "lambda", "integral", "rotor_inertia"});
+  n.allowOnly({"gain", "lambda", "integral", "rotor_inertia", "rotor_inertia_joints"});
   if (n.has("gain")) {
     const std::string g = n["gain"].asString();
     if (g == "diagonal_mass")
@@ -149,6 +149,16 @@ void readTorqueLaw(const YamlNode& n, TorqueLawParams& p) {
   p.integral_enabled = n.getBool("integral", p.integral_enabled);
   p.rotor_inertia = n.getDouble("rotor_inertia", p.rotor_inertia);
   if (p.rotor_inertia < 0.0) n["rotor_inertia"].fail("rotor_inertia must be >= 0");
+  if (n.has("rotor_inertia_joints")) {
+    const YamlNode joints = n["rotor_inertia_joints"];
+    if (!joints.isMap()) joints.fail("expected a map joint name (or prefix*) -> kg·m²");
+    p.rotor_inertia_joints.clear();
+    for (const auto& joint : joints.keys()) {
+      const double value = joints[joint].asDouble();
+      if (value < 0.0) joints[joint].fail("rotor inertia must be >= 0");
+      p.rotor_inertia_joints.emplace_back(joint, value);
+    }
+  }
 }
 
 void readAntiWindup(const YamlNode& n, AntiWindupParams& p) {

@@ -4,7 +4,11 @@
 #   1. tasks.chest.frame: WAIST_R_S, JVRC-1's chest link;
 #   2. torque_law.rotor_inertia: 3.0 kg·m² (TALOS: 0.5): the reflected rotor inertia JVRC-1's
 #      URDF lacks; without it Table 1's 5 N·m stiction holds the swinging ankle and hip-yaw joints
-#      (diag(M) 0.01-0.02 kg·m²) and the feet land 2-4 cm off each step;
+#      (diag(M) 0.01-0.02 kg·m²) and the feet land 2-4 cm off each step. None on the elbow and
+#      wrist yaw (K = 2 diag(M) there, as in the paper): J_r in K but not in the plant meets the
+#      effective inertia of the two nearly coaxial joints turning against each other (0.0006
+#      kg·m²), and the sampled integral loop diverges for J_r >= 0.5 there (dt λ_max(M_c⁻¹ K)
+#      = 2.4 > 2; without them 0.75);
 #   3. estimator.yaw: gyro: JVRC-1's pelvis yaws against its planted feet in the weight transfers
 #      (hip pitch-roll-yaw legs), which the plan's yaw cannot see: the walk turns 0.03 rad and
 #      ends 7 cm to the side.
@@ -33,7 +37,12 @@ tasks:
   zmp: {weight: 50, mask: [1, 1, 0.1]}                                      # zmp, 1 1 0.1
   force_distribution: {weight: 1}                                           # fdist
   angular_momentum: {gain: 1, weight: 50, mask: [1, 1, 5]}                  # angMom, 1 1 5
-torque_law: {gain: diagonal_mass, lambda: 2.0, integral: true, rotor_inertia: 3.0}  # K = 2 (diag(M) + 3), change 2
+torque_law:                                                                 # K = 2 (diag(M) + J_r), change 2
+  gain: diagonal_mass
+  lambda: 2.0
+  integral: true
+  rotor_inertia: 3.0
+  rotor_inertia_joints: {L_ELBOW_Y: 0.0, R_ELBOW_Y: 0.0, L_WRIST_Y: 0.0, R_WRIST_Y: 0.0}
 anti_windup:                                                                # eqs. 27-29
   enabled: true
   torque_fraction: 0.1

@@ -4,9 +4,14 @@
 // The integral term's base rows are moved into the QP's under-actuation constraint (eq. 26), so
 // the base rows of the final command vanish. Measured joint torques are never used.
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "mcid/control/anti_windup.hpp"
+#include "mcid/model/model.hpp"
 
 namespace mcid {
 
@@ -20,12 +25,26 @@ struct TorqueLawParams {
   /// a URDF without rotor data has none, which leaves K tiny on light distal joints (see
   /// docs/control.md).
   double rotor_inertia = 0.0;
+  /// J_r of named joints (a joint name, or a prefix ending in '*'), replacing `rotor_inertia`
+  /// there. K enters the plant through its constrained inverse inertia: the sampled integral
+  /// loop needs dt λ_max(M_c⁻¹ K) < 2 (integral_loop_gain.hpp), which a large J_r on a pair of
+  /// light, nearly coaxial joints breaks (docs/your_robot.md).
+  std::vector<std::pair<std::string, double>> rotor_inertia_joints;
 };
+
+/// The per-joint J_r (model joint order) of `params`. Throws InputError naming a joint or
+/// pattern that matches no joint of the model, or a negative value.
+Eigen::VectorXd jointRotorInertia(const Model& model, const TorqueLawParams& params);
 
 /// Workspace and state of the torque law for one robot (nv = 6 + joints). Allocation-free per tick.
 class TorqueLaw {
  public:
-  TorqueLaw(const TorqueLawParams& params, int nv, BaseKind base = BaseKind::kFloating);
+  /// `joint_rotor_inertia`: J_r per actuated joint (jointRotorInertia()); empty: `rotor_inertia`
+  /// on every joint.
+  TorqueLaw(const TorqueLawParams& params,
+            int nv,
+            BaseKind base = BaseKind::kFloating,
+            const Eigen::VectorXd& joint_rotor_inertia = Eigen::VectorXd());
 
   /// Starts integrating from the current velocity: α_r = α, s = 0.
   void reset(const Eigen::Ref<const Eigen::VectorXd>& velocity);
@@ -58,7 +77,8 @@ class TorqueLaw {
  private:
   TorqueLawParams params_;
   Eigen::VectorXd alpha_r_, s_, integral_term_, u_;
-  Eigen::MatrixXd gain_;  ///< L = C + K
+  Eigen::MatrixXd gain_;           ///< L = C + K
+  Eigen::VectorXd rotor_inertia_;  ///< J_r per actuated joint
   double epsilon_ = 1.0;
   int actuated_offset_ = 6;
 };
