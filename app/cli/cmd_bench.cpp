@@ -4,20 +4,25 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
 #include <nlohmann/json.hpp>
 
+#include "mcid/bullet_sim/initial_configuration.hpp"
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
+#include "mcid/config/scenario_loader.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/testing/tick_benchmark.hpp"
 
 namespace mcid::cli {
 
 const char* const kBenchUsage =
-    "usage: mcid bench tick [--json] [--ticks N] [--robot ROBOT.yaml]\n"
+    "usage: mcid bench tick [--json] [--ticks N] [--robot ROBOT.yaml] [--stance SCENARIO.yaml]\n"
     "\n"
     "Times the whole control tick (checks, plan, floating-base estimation, model update, tasks\n"
     "and constraints, QP, torque law) of the whole-body controller on the robot standing at its\n"
@@ -34,7 +39,11 @@ const char* const kBenchUsage =
     "  --ticks N     timed ticks per row (default 3000, after 200 warm-up ticks)\n"
     "  --robot FILE  robot configuration (default: config/robots/talos.yaml); the presets are\n"
     "                config/controllers/<robot name>/{bipedal,multi_contact}.yaml where they\n"
-    "                exist (e.g. jvrc1), else config/controllers/{bipedal,multi_contact}.yaml\n";
+    "                exist (e.g. jvrc1), else config/controllers/{bipedal,multi_contact}.yaml\n"
+    "  --stance FILE the 4-contact row's stance: the start (initial_state, whose surface_poses\n"
+    "                put the palms on their plates) and ratios of this scenario; default:\n"
+    "                config/scenarios/<robot name>/stand_multi_contact.yaml where it exists\n"
+    "                (e.g. jvrc1), else section 5.2's stance sized for TALOS\n";
 
 namespace {
 
@@ -44,11 +53,31 @@ std::string presetFor(const RobotConfig& robot, const std::string& preset) {
   return std::filesystem::exists(own) ? own : config::controllerPresetPath(preset);
 }
 
+/// The 4-contact stance of `file`, or of the robot's own quadruple-support scenario; none: the
+/// benchmark's built-in one.
+std::optional<FourContactStance> stanceFor(const Model& model,
+                                           const RobotConfig& robot,
+                                           const std::optional<std::string>& file) {
+  std::string path = file.value_or(config::dataRoot() + "/config/scenarios/" + robot.name +
+                                   "/stand_multi_contact.yaml");
+  if (!file && !std::filesystem::exists(path)) return std::nullopt;
+  const Scenario scenario = config::loadScenario(path);
+  for (const char* palm : {"left_palm", "right_palm"}) {
+    bool placed = false;
+    for (const auto& pose : scenario.initial_state.surface_poses) placed |= pose.surface == palm;
+    MCID_THROW_UNLESS(placed, InputError, "bench tick: the stance ", path, " puts no ", palm,
+                      " on a plate (initial_state.surface_poses)");
+  }
+  return FourContactStance{initialConfiguration(model, robot, scenario.initial_state),
+                           scenario.controller.ratios};
+}
+
 struct BenchLine {
   std::vector<std::string> positionals;
   bool json = false;
   std::optional<long> ticks;
   std::optional<std::string> robot;
+  std::optional<std::string> stance;
 };
 
 int bench(const BenchLine& line) {
@@ -61,6 +90,7 @@ int bench(const BenchLine& line) {
   const RobotConfig robot =
       config::loadRobotConfig(line.robot.value_or(config::defaultRobotConfigPath()));
   const Model model = buildModelFromUrdf(robot.urdf_path);
+  const std::optional<FourContactStance> stance = stanceFor(model, robot, line.stance);
   nlohmann::json rows = nlohmann::json::array();
   if (!line.json)
     std::printf("%-9s %-10s %10s %10s %14s %11s %9s %7s   %s\n", "contacts", "variables",
@@ -69,8 +99,8 @@ int bench(const BenchLine& line) {
   for (int contacts : {2, 4}) {
     const ControllerParams params =
         config::loadControllerParams(presetFor(robot, contacts == 2 ? "bipedal" : "multi_contact"));
-    const TickBenchRow r =
-        runTickBenchmark(model, robot, params, contacts, static_cast<int>(ticks));
+    const TickBenchRow r = runTickBenchmark(model, robot, params, contacts, static_cast<int>(ticks),
+                                            stance ? &*stance : nullptr);
     if (line.json) {
       rows.push_back({{"contacts", r.contacts},
                       {"variables", r.variables},
@@ -112,6 +142,7 @@ Job declareBench(CLI::App& app) {
   addFlag(app, "json", line->json);
   addInteger(app, "ticks", line->ticks);
   addText(app, "robot", line->robot);
+  addText(app, "stance", line->stance);
   return [line] { return bench(*line); };
 }
 

@@ -42,13 +42,23 @@ TickBenchSetup makeTickBenchSetup(const Model& model,
                                   const RobotConfig& robot,
                                   const ControllerParams& params,
                                   int contact_count,
-                                  double duration) {
+                                  double duration,
+                                  const FourContactStance* stance) {
   MCID_THROW_UNLESS(contact_count == 2 || contact_count == 4, InputError,
                     "tick benchmark: contact count must be 2 or 4, got ", contact_count);
   std::vector<std::string> surfaces{"left_sole", "right_sole"};
   Eigen::VectorXd q0 = defaultStandingConfiguration(model, robot);
   std::vector<Eigen::Vector3d> ratios;
-  if (contact_count == 4) {
+  if (contact_count == 4 && stance != nullptr) {
+    MCID_CHECK_SIZE("tick benchmark: the 4-contact stance's q", stance->q.size(), model.nq());
+    surfaces.insert(surfaces.end(), {"left_palm", "right_palm"});
+    q0 = stance->q;
+    ratios = stance->ratios.empty() ? std::vector<Eigen::Vector3d>{{0.5, 0.5, 0.4},
+                                                                   {0.5, 0.5, 0.4},
+                                                                   {0.0, 0.0, 0.1},
+                                                                   {0.0, 0.0, 0.1}}
+                                    : stance->ratios;
+  } else if (contact_count == 4) {
     // Section 5.2's stance: palms on plates slanted at 45° in front of the robot, the hands
     // taking 10 % of the weight each (the plan's initial hand placement ratios).
     surfaces.insert(surfaces.end(), {"left_palm", "right_palm"});
@@ -92,7 +102,8 @@ TickBenchRow runTickBenchmark(const Model& model,
                               const RobotConfig& robot,
                               const ControllerParams& params,
                               int contact_count,
-                              int ticks) {
+                              int ticks,
+                              const FourContactStance* stance) {
   MCID_THROW_UNLESS(ticks > 0, InputError, "tick benchmark: ticks must be > 0, got ", ticks);
   // The benchmark times every solve to its end: the preset's per-solve budget (issue 10.3) is a
   // run-time guard whose closed-loop behaviour test_qp_budget_closed_loop proves. Left on, one
@@ -101,7 +112,7 @@ TickBenchRow runTickBenchmark(const Model& model,
   unbudgeted.qp_time_limit_fraction = 0.0;
   unbudgeted.qp.settings.time_limit_us = 0.0;
   TickBenchSetup s =
-      makeTickBenchSetup(model, robot, unbudgeted, contact_count, ticks * 1e-3 + 2.0);
+      makeTickBenchSetup(model, robot, unbudgeted, contact_count, ticks * 1e-3 + 2.0, stance);
   for (int i = 0; i < 200; ++i) s.tick();  // warm-up: caches, warm start
   std::vector<double> total, cpu, est, model_us, tasks, qp, torque, floor_us, solve_us;
   for (auto* v : {&total, &cpu, &est, &model_us, &tasks, &qp, &torque, &floor_us, &solve_us})

@@ -1,10 +1,14 @@
 // JVRC-1, mcid's second robot, through `mcid run` (default set, short runs): its hull colliders
 // stand on the floor under the hold controller and the whole-body controller, and its ankle
-// F/T sensors carry the weight. The long runs are in test_jvrc1_scenarios_slow.cpp.
+// F/T sensors carry the weight; `mcid bench tick` runs both its rows on it without a
+// safe-command tick. The long runs are in test_jvrc1_scenarios_slow.cpp.
 #include <cmath>
+#include <string>
 
+#include "cli_runner.hpp"
 #include "scenario_runs.hpp"
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace mcid::test {
 namespace {
@@ -32,6 +36,29 @@ TEST(Jvrc1Scenarios, WholeBodyControllerStandsWithTableTwo) {
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
   EXPECT_LT(run.metric("max_base_drift"), 0.01);
   EXPECT_LT(run.metric("final_com_error_xy"), 0.005);
+}
+
+TEST(Jvrc1Scenarios, BenchTickRunsBothRowsOnItsOwnPresetsAndStance) {
+  // 2 contacts: the soles at the default posture, JVRC-1's bipedal preset (whose J_r keeps the
+  // sampled integral loop stable: test_integral_loop_gain); 4: the palms on the plates where
+  // jvrc1/stand_multi_contact.yaml puts them, its multi-contact preset. nv = 38.
+  const CliResult r = runMcid("bench tick --json --ticks 300 --robot " +
+                              std::string(MCID_SOURCE_ROOT) + "/config/robots/jvrc1.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(r.out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["variables"], 38 + 2 * 16);  // 4 generators at each of 4 vertices per sole
+  EXPECT_EQ(rows[1]["variables"], 38 + 4 * 16);
+  for (const auto& row : rows) EXPECT_EQ(row["safety_events"], 0) << row.dump();
+}
+
+TEST(Jvrc1Scenarios, BenchTickNamesAStanceThatPlacesNoPalms) {
+  // A scenario whose start puts no palm on a plate is no 4-contact stance.
+  const CliResult r = runMcid("bench tick --ticks 10 --robot " + std::string(MCID_SOURCE_ROOT) +
+                              "/config/robots/jvrc1.yaml --stance " +
+                              std::string(MCID_SOURCE_ROOT) + "/config/scenarios/jvrc1/stand.yaml");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("stand.yaml"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ TEST(Jvrc1ScenariosSlow, StandsTenSeconds) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NEAR(run.summary["sim_time"].get<double>(), 10.0, 1e-6);
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
-  EXPECT_LT(run.metric("max_base_drift"), 0.01);
-  EXPECT_LT(run.metric("max_tilt_deg"), 2.0);
+  EXPECT_LT(run.metric("max_base_drift"), 0.0035);  // README: 2.3 mm
+  EXPECT_LT(run.metric("max_tilt_deg"), 1.0);       // README: 0.7°
   RecordProperty("max_base_drift", ::testing::PrintToString(run.metric("max_base_drift")));
 }
 
@@ -35,7 +35,7 @@ TEST(Jvrc1ScenariosSlow, SurvivesTwoHundredNewtonPushesAtTheWaist) {
 TEST(Jvrc1ScenariosSlow, ShiftsTheWeightByTheRatios) {
   const ScenarioRun run = runScenario("jvrc1/weight_shift.yaml", "jvrc1_weight_shift");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_LE(run.metric("ratio_error_steady_max"), 0.045);  // README: 0.031 (criterion 0.05)
+  EXPECT_LE(run.metric("ratio_error_steady_max"), 0.042);  // README: 0.037 (criterion 0.05)
   RecordProperty("ratio_error_steady_max",
                  ::testing::PrintToString(run.metric("ratio_error_steady_max")));
 }
@@ -44,7 +44,7 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsToThePlannedCoM) {
   const ScenarioRun run = runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.035);  // README: 2.1 cm (criterion 5 cm)
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.03);  // README: 2.4 cm (criterion 5 cm)
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
@@ -54,8 +54,8 @@ TEST(Jvrc1ScenariosSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) 
   const ScenarioRun run = runScenario("jvrc1/stand_multi_contact.yaml", "jvrc1_stand_mc");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
-  EXPECT_LE(run.metric("max_base_drift"), 0.01);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.01);
+  EXPECT_LE(run.metric("max_base_drift"), 0.006);       // README: 4.2 mm
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.0045);  // README: 3.0 mm
   // Each palm carries its ratio (σ_z = 0.1) of the weight, measured by its wrist F/T sensor,
   // and stays on its plate.
   const RunLog log = run.log();

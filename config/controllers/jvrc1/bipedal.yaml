@@ -4,11 +4,11 @@
 #   1. tasks.chest.frame: WAIST_R_S, JVRC-1's chest link;
 #   2. torque_law.rotor_inertia: 3.0 kg·m² (TALOS: 0.5): the reflected rotor inertia JVRC-1's
 #      URDF lacks; without it Table 1's 5 N·m stiction holds the swinging ankle and hip-yaw joints
-#      (diag(M) 0.01-0.02 kg·m²) and the feet land 2-4 cm off each step. None on the elbow and
-#      wrist yaw (K = 2 diag(M) there, as in the paper): J_r in K but not in the plant meets the
-#      effective inertia of the two nearly coaxial joints turning against each other (0.0006
-#      kg·m²), and the sampled integral loop diverges for J_r >= 0.5 there (dt λ_max(M_c⁻¹ K)
-#      = 2.4 > 2; without them 0.75);
+#      (diag(M) 0.01-0.02 kg·m²) and the feet land 2-4 cm off each step. 0.2 on the elbow and
+#      wrist yaw: J_r in K but not in the plant meets the effective inertia of those two nearly
+#      coaxial joints turning against each other (0.0006 kg·m²), and the sampled integral loop
+#      diverges for J_r >= 0.5 there (dt λ_max(M_c⁻¹ K) = 2.4 > 2); 0.2 is the largest that keeps
+#      it <= 1, a factor 2 from divergence (0.99);
 #   3. estimator.yaw: gyro: JVRC-1's pelvis yaws against its planted feet in the weight transfers
 #      (hip pitch-roll-yaw legs), which the plan's yaw cannot see: the walk turns 0.03 rad and
 #      ends 7 cm to the side.
@@ -42,7 +42,7 @@ torque_law:                                                                 # K 
   lambda: 2.0
   integral: true
   rotor_inertia: 3.0
-  rotor_inertia_joints: {L_ELBOW_Y: 0.0, R_ELBOW_Y: 0.0, L_WRIST_Y: 0.0, R_WRIST_Y: 0.0}
+  rotor_inertia_joints: {L_ELBOW_Y: 0.2, R_ELBOW_Y: 0.2, L_WRIST_Y: 0.2, R_WRIST_Y: 0.2}
 anti_windup:                                                                # eqs. 27-29
   enabled: true
   torque_fraction: 0.1

@@ -18,8 +18,8 @@
 namespace mcid {
 
 struct IntegralLoopGain {
-  double gain = 0.0;      ///< dt μ_max: the loop diverges when it exceeds 2
-  Eigen::VectorXd mode;   ///< the velocity error s of that eigenvalue (nv, largest entry ±1)
+  double gain = 0.0;     ///< dt μ_max: the loop diverges when it exceeds 2
+  Eigen::VectorXd mode;  ///< the velocity error s of that eigenvalue (nv, largest entry ±1)
 };
 
 /// dt μ_max of s_{k+1} = (I − dt M_c⁻¹ K) s_k. `K`: nv × nv, symmetric positive semi-definite;

@@ -31,13 +31,23 @@ struct TickBenchSetup {
   double last_cpu_us = 0.0;
 };
 
-/// TALOS at its default posture holding `contact_count` (2: soles, 4: soles and palms) surfaces
-/// where they are, for `duration` s of plan. Allocates.
+/// Where the 4-contact row stands: a whole-body configuration with the palms where their
+/// plates are (e.g. a quadruple-support scenario's start) and the hold plan's ratios (empty:
+/// section 5.2's 0.4 per sole and 0.1 per palm vertically).
+struct FourContactStance {
+  Eigen::VectorXd q;
+  std::vector<Eigen::Vector3d> ratios;
+};
+
+/// The robot holding `contact_count` (2: soles, 4: soles and palms) surfaces where they are, for
+/// `duration` s of plan: 2, at its default posture; 4, at `stance`, or without one at section
+/// 5.2's stance sized for TALOS (palms on 45° plates 0.45 m ahead, 1.25 m up). Allocates.
 TickBenchSetup makeTickBenchSetup(const Model& model,
                                   const RobotConfig& robot,
                                   const ControllerParams& params,
                                   int contact_count,
-                                  double duration);
+                                  double duration,
+                                  const FourContactStance* stance = nullptr);
 
 struct TickBenchRow {
   int contacts = 0;
@@ -63,6 +73,7 @@ TickBenchRow runTickBenchmark(const Model& model,
                               const RobotConfig& robot,
                               const ControllerParams& params,
                               int contact_count,
-                              int ticks);
+                              int ticks,
+                              const FourContactStance* stance = nullptr);
 
 }  // namespace mcid
