@@ -16,14 +16,18 @@ controller:
     tasks:
       base: {orientation: start}    # leaning towards the plates, as the stance IK placed it
       chest: {orientation: start}
-      # Issue 11.3, "contact tasks scaled to the CoM task": Table 2's 1e4 on the soles' and palms'
-      # pose tasks lets the QP buy CoM acceleration with contact accelerations the closed chain
-      # cannot realise (docs/control.md, "Section 5.2 in closed loop").
-      feet: {pose: {weight: 1.0e10}}
-      hands: {pose: {weight: 1.0e10}}
+    # K = 20 (diag(M) + J_r) with J_r = 0.5 kg·m² on the joint rows, the TALOS retune of the
+    # bipedal preset (docs/control.md, "Rotor inertia in K"): TALOS's URDF has no reflected rotor
+    # inertia, so K = 20 diag(M) on a swinging ankle cannot break Table 1's 5 N·m stiction, the
+    # ankle stays put and the sole lands rolled 9.5° and 1.5 cm off its plan (docs/control.md,
+    # "Section 5.2 in closed loop"). Table 2's contact weights (1e4) otherwise.
+    torque_law: {rotor_inertia: 0.5}
+    # No wall-clock budget on the QP in this simulated run: on a loaded machine the 0.5 ms budget
+    # runs out and the safe command is sent, which a slower computer would not do in sim time.
+    qp: {time_limit_fraction: 0}
   plan: ../plans/multi_contact_level.yaml
   plan_first_phase: 1
-duration: 33.6   # the plan from its second phase: 33.5 s
+duration: 35.0   # the plan from its second phase: 33.5 s, and touchdown delays (the plan clock waits)
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1
 initial_state:

@@ -3,9 +3,10 @@
 // feasibility"). Success as the issue defines it, read from the run's summary and log: no fall
 // and the plan finished; the final CoM within 3 cm of the plan; in every quadruple-support hold
 // each palm's measured vertical ratio (wrist F/T) within 0.05 of its σ_z; no measurement-check
-// trip; no joint beyond its speed limit. And the same walk survives 0.1 s waist pushes mid-walk.
-// NOT YET PASSING: the walk falls in its second cycle (docs/control.md, "Section 5.2 in closed
-// loop"), so both tests are disabled; run them with --gtest_also_run_disabled_tests.
+// trip; no joint beyond its speed limit; and no contact slips (each sole's and palm's true position
+// moves less than 1 cm while it is a full support). And the same walk survives 0.1 s waist pushes
+// mid-walk. Measured (docs/control.md, "Section 5.2 in closed loop"): final CoM 1.5 cm, palm ratio
+// errors ≤ 0.022 per hold, joint speeds ≤ 0.64 of their limits, contacts move ≤ 6.6 mm.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -84,9 +85,31 @@ void expectTheWalkSucceeds(const ScenarioRun& run) {
     i = end;
   }
   EXPECT_GE(holds, 12);  // 3 cycles × 4 moves (and the start and stop holds)
+  // No slip: per support episode (enabled and fully ramped in), the contact's true horizontal
+  // displacement from where the episode started.
+  for (const auto& c : all) {
+    const auto& x = log["true_" + c + "_x"];
+    const auto& y = log["true_" + c + "_y"];
+    double worst = 0.0;
+    std::size_t start = 0;
+    bool in_episode = false;
+    for (std::size_t k = 0; k < log.rows(); ++k) {
+      const bool support = log[c + "_enabled"][k] > 0.5 && log[c + "_activation"][k] >= 0.999;
+      if (!support) {
+        in_episode = false;
+        continue;
+      }
+      if (!in_episode) {
+        start = k;
+        in_episode = true;
+      }
+      worst = std::max(worst, std::hypot(x[k] - x[start], y[k] - y[start]));
+    }
+    EXPECT_LE(worst, 0.01) << c << " slips";
+  }
 }
 
-TEST(MultiContactWalkSlow, DISABLED_WalksSidewaysAlongTheGuardrail) {
+TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   const ScenarioRun run = runScenario(kWalk, "multi_contact_walk");
   expectTheWalkSucceeds(run);
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
@@ -94,7 +117,7 @@ TEST(MultiContactWalkSlow, DISABLED_WalksSidewaysAlongTheGuardrail) {
 
 // Issue 11.7: 0.1 s waist pushes mid-walk, 100 N sideways and 80 N forward, in the second cycle's
 // one-hand support (RF-LF-RH, the least supported phase).
-TEST(MultiContactWalkSlow, DISABLED_SurvivesWaistPushesMidWalk) {
+TEST(MultiContactWalkSlow, SurvivesWaistPushesMidWalk) {
   for (const std::string force : {"0,100,0", "0,-100,0", "80,0,0"}) {
     const ScenarioRun run =
         runScenario(kWalk, "multi_contact_push", "--push base_link,15.0,0.1," + force);
