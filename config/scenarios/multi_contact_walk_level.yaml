@@ -3,7 +3,7 @@
 # 0.9 m instead of slanted at 45° (config/worlds/guardrail_level.yaml), LF → LH → RH → RF three
 # times, 2.5 s cycles (1.0 s quadruple, 1.5 s triple support), Table 3's ratios
 # (config/plans/multi_contact_level.yaml), 0.10 m per move and the CoM 5 cm lower while walking
-# (the soles' reach). The multi-contact preset (Table 2, K = 20 diag(M), the anti-windup of
+# (the soles' reach). The multi-contact preset (Table 2, K = 20 (diag(M) + 0.5), the anti-windup of
 # section 5), Table 1's joint friction, compliant soles and palms, the robot config's noise. It
 # starts from the quadruple-support stance (the plan's first phase, the hands' reach, skipped).
 name: multi_contact_walk_level

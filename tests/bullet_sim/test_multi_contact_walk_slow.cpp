@@ -115,6 +115,17 @@ TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
+// Issue 11.6, the paper's ablation: the same walk with the original admittance of eq. 42 (no
+// null-space projection). The paper found it fails earlier; on TALOS with the level plates it
+// finishes under the same criteria (measured: final CoM 2.5 cm, palm ratio errors ≤ 0.022).
+TEST(MultiContactWalkSlow, FinishesWithTheOriginalAdmittanceToo) {
+  const ScenarioRun run =
+      runScenario(kWalk, "multi_contact_eq42",
+                  "--set controller.params.tasks.feet.admittance.null_space=false"
+                  " --set controller.params.tasks.hands.admittance.null_space=false");
+  expectTheWalkSucceeds(run);
+}
+
 // Issue 11.7: 0.1 s waist pushes mid-walk, 100 N sideways and 80 N forward, in the second cycle's
 // one-hand support (RF-LF-RH, the least supported phase).
 TEST(MultiContactWalkSlow, SurvivesWaistPushesMidWalk) {

@@ -1,0 +1,107 @@
+#!/usr/bin/env python3
+"""Section 5.2 figures (docs/control.md, "Section 5.2 in closed loop"), from `mcid run` output
+directories of config/scenarios/multi_contact_walk_level.yaml:
+
+- diagnosis OUT.png DIR=LABEL ...: one column per run. The swinging left sole's true roll and
+  pitch with the left ankle's joint angles (Table 1's stiction holds a swinging ankle still when
+  the integral gain K has no rotor inertia); the right palm's lateral force, the QP's against the
+  measured (F/T); the sum over the contacts of the lateral force, the QP's against the measured;
+  the true CoM's lateral error to the plan and the DCM's ZMP modification.
+- forces OUT.png DIR=LABEL ...: one column per run (the null-space admittance of eq. 45 and the
+  original of eq. 42): the right sole's and the right palm's vertical force, QP reference against
+  measured (the paper's Figures 17 and 18), and the palms' vertical ratio, desired, QP reference
+  and measured (Figures 19 and 20).
+
+usage: /usr/bin/python3 app/plots/plot_multi_contact.py diagnosis|forces OUT.png DIR[=LABEL] ...
+"""
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_run import labelled_runs  # noqa: E402
+
+CONTACTS = ("left_sole", "right_sole", "left_palm", "right_palm")
+
+
+def diagnosis(rs, path):
+    fig, axes = plt.subplots(4, len(rs), figsize=(5.5 * len(rs), 10), sharex="col", squeeze=False)
+    for j, (label, _, c) in enumerate(rs):
+        t = np.asarray(c["time"])
+        ax = axes[0, j]
+        ax.plot(t, np.degrees(c["true_left_sole_roll"]), label="left sole roll (true)")
+        ax.plot(t, np.degrees(c["true_left_sole_pitch"]), label="left sole pitch (true)")
+        ax.plot(t, np.degrees(c["q_leg_left_5_joint"] - c["q_leg_left_5_joint"][0]), "--",
+                label="ankle pitch joint − start")
+        ax.plot(t, np.degrees(c["q_leg_left_6_joint"] - c["q_leg_left_6_joint"][0]), "--",
+                label="ankle roll joint − start")
+        ax.set_ylabel("deg")
+        ax.set_title(label)
+        ax = axes[1, j]
+        ax.plot(t, c["right_palm_wrench_ref_fy"], label="right palm f_y, QP")
+        ax.plot(t, c["right_palm_wrench_meas_fy"], label="right palm f_y, F/T", linewidth=0.8)
+        ax.set_ylabel("N")
+        ax = axes[2, j]
+        ref = sum(np.asarray(c[n + "_wrench_ref_fy"]) for n in CONTACTS)
+        meas = sum(np.asarray(c[n + "_wrench_meas_fy"]) for n in CONTACTS)
+        ax.plot(t, ref, label="Σ f_y, QP")
+        ax.plot(t, meas, label="Σ f_y, measured", linewidth=0.8)
+        ax.set_ylabel("N")
+        ax = axes[3, j]
+        ax.plot(t, 100 * (c["true_com_y"] - c["com_des_y"]), label="CoM y − plan (true)")
+        ax.plot(t, 100 * (c["zmp_ref_y"] - c["zmp_des_y"]), label="ZMP modification y")
+        ax.set_ylabel("cm")
+        ax.set_xlabel("time (s)")
+        ax.set_xlim(0, min(t[-1], 8.0))
+    for ax in axes[:, 0]:
+        ax.legend(loc="best", fontsize=7)
+    fig.suptitle("Section 5.2 on TALOS: where the swing, the QP's wrenches and the measurement part")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def forces(rs, path):
+    fig, axes = plt.subplots(4, len(rs), figsize=(6 * len(rs), 10), sharex="col", squeeze=False)
+    for j, (label, _, c) in enumerate(rs):
+        t = np.asarray(c["time"])
+        for i, n in enumerate(("right_sole", "right_palm")):
+            ax = axes[i, j]
+            ax.plot(t, c[n + "_wrench_ref_fz"], label="force cal z")
+            ax.plot(t, c[n + "_wrench_meas_fz"], label="force est z", linewidth=0.8)
+            ax.set_ylabel(n + " f_z (N)")
+        for i, n in enumerate(("left_palm", "right_palm")):
+            ax = axes[2 + i, j]
+            ax.plot(t, c[n + "_enabled"], color="0.7", label="contact z")
+            ax.plot(t, c[n + "_ratio_des_z"], label="ratio des z")
+            ax.plot(t, c[n + "_ratio_ref_z"], label="ratio ref z")
+            ax.plot(t, c[n + "_ratio_meas_z"], label="ratio hat z", linewidth=0.8)
+            ax.set_ylim(-0.05, 0.6)
+            ax.set_ylabel(n + " ratio z")
+        axes[0, j].set_title(label)
+        axes[-1, j].set_xlabel("time (s)")
+    for ax in axes[:, 0]:
+        ax.legend(loc="best", fontsize=7, ncol=2)
+    fig.suptitle("Figures 17-20: forces and ratios, null-space admittance (eq. 45) and eq. 42")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def main(argv):
+    if len(argv) < 4 or argv[1] not in ("diagnosis", "forces"):
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    rs = labelled_runs(argv[3:])
+    (diagnosis if argv[1] == "diagnosis" else forces)(rs, argv[2])
+    print(argv[2])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
