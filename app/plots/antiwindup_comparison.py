@@ -2,7 +2,8 @@
 """The anti-windup's two modes side by side (issue 10.9, docs/control.md "The anti-windup").
 
 usage: /usr/bin/python3 app/plots/antiwindup_comparison.py [--mcid build/app/mcid]
-                        [--out docs/figures] [--runs runs/antiwindup]
+                        [--out docs/figures] [--runs runs/antiwindup] [--set K=V]...
+                        [--only NAME]...
 
 Runs each scenario below with `anti_windup.rescale_velocity_error` = true ("s_rescaling": u_c and
 s scaled by 1/eps, alpha_r <- alpha + s/eps) and = false ("paper": u_c/eps only, eqs. 27-29 as
@@ -49,10 +50,12 @@ def read_columns(run_dir, names):
     return {n: columns[n] for n in names if n in columns}
 
 
-def run(mcid, runs, name, scenario, extra, mode):
+def run(mcid, runs, name, scenario, extra, mode, sets):
     out = os.path.join(runs, name + "_" + mode)
     cmd = [mcid, "run", os.path.join(ROOT, "config", "scenarios", scenario), "--out", out,
            "--set", "controller.params.anti_windup.rescale_velocity_error=" + MODES[mode]] + extra
+    for kv in sets:
+        cmd += ["--set", kv]
     print(" ".join(cmd), file=sys.stderr)
     subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL)
     with open(os.path.join(out, "summary.json")) as f:
@@ -91,15 +94,21 @@ def main():
     parser.add_argument("--mcid", default=os.path.join(ROOT, "build", "app", "mcid"))
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "figures"))
     parser.add_argument("--runs", default=os.path.join("runs", "antiwindup"))
+    parser.add_argument("--set", action="append", default=[], metavar="K=V",
+                        help="passed to every mcid run (e.g. a scenario or preset key)")
+    parser.add_argument("--only", action="append", default=[], metavar="NAME",
+                        help="run only these scenarios of the table (e.g. quadruple)")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     print("| scenario | mode | outcome | final CoM xy (cm) | max drift (cm) | active ticks | "
           "mean eps | max eps |")
     print("|---|---|---|---:|---:|---:|---:|---:|")
     for name, scenario, extra, plot in SCENARIOS:
+        if args.only and name not in args.only:
+            continue
         dirs = {}
         for mode in MODES:
-            d, s = run(args.mcid, args.runs, name, scenario, extra, mode)
+            d, s = run(args.mcid, args.runs, name, scenario, extra, mode, args.set)
             dirs[mode] = d
             m = s["metrics"]
             outcome = ("fell at %.2f s" % s["fall_time"]) if s["fell"] else (

@@ -33,6 +33,7 @@ anti_windup:
   torque_fraction: 0.1
   max_base_linear_acceleration: [0.5, 0.5, 10.0]
   max_base_angular_acceleration_deg: [5, 5, 5]
+  rescale_velocity_error: true
 # Not in the paper (see docs/control.md); listed so that `--set controller.params.<key>` reaches them.
 dcm: {enabled: true, poles: [3.0, 4.0, 20.0], zmp_response_rate: 25.0, integral_limit: 0.05, max_zmp_modification: 0.10}
 estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0}            # tilt observer gains (ref. [20])

@@ -66,6 +66,9 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_LE(run.metric("final_com_error_xy"), 0.012);  // README: 0.9 cm
+  // The anti-windup (eq. 28) with s rescaled holds ε near 1 (docs/control.md: mean 1.09).
+  EXPECT_GT(run.metric("antiwindup_fraction"), 0.5);
+  EXPECT_LE(run.metric("antiwindup_epsilon_mean"), 1.2);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
@@ -96,6 +99,21 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
     }
   }
   EXPECT_EQ(transitions, 22);  // 11 steps: a release and a registration each
+}
+
+// Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
+// bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk,
+// against 1.09 and 0.8 cm with s rescaled (the default).
+TEST(AntiWindupSlow, ThePapersScalingAloneWindsUpOnTheWalk) {
+  const ScenarioRun run =
+      runScenario("flat_walk.yaml", "flat_walk_paper_antiwindup",
+                  "--set controller.params.anti_windup.rescale_velocity_error=false");
+  // It walks to the end but may miss the scenario's 5 cm CoM criterion (exit status 1).
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_GT(run.metric("antiwindup_epsilon_mean"), 50.0);
+  EXPECT_GT(run.metric("final_com_error_xy"), 0.03);
 }
 
 TEST(WbcBulletSlow, WalksThroughASidewaysPushMidWalk) {
