@@ -12,6 +12,8 @@ mcid_add_test(test_wbc_bullet_slow SOURCES test_wbc_bullet_slow.cpp LIBS nlohman
               LABELS slow TIMEOUT 1800)
 mcid_add_test(test_plan_follower SOURCES test_plan_follower.cpp LIBS mcid::control mcid::config)
 mcid_add_test(test_joint_limits SOURCES test_joint_limits.cpp LIBS mcid::control)
+mcid_add_test(test_floating_base_estimator SOURCES test_floating_base_estimator.cpp
+              LIBS mcid::control mcid::testing mcid::config)
 # The allocation proof over the operating range: the whole walk in Bullet (about 20 s), four
 # contacts, the safe-command paths.
 mcid_add_test(test_tick_no_alloc SOURCES test_tick_no_alloc.cpp
