@@ -7,6 +7,8 @@
 # cycles) and falls in RH's move: --set controller.params.tasks.zmp.weight=50000
 # --set controller.params.tasks.hands.pose.weight=1000 --set controller.params.torque_law.lambda=5
 # (the CoM stays 6-8 cm behind the plan's 0.135 m lean onto the hands).
+# With K = 20 (diag(M) + 0.5), which makes the level-plate walk succeed, it falls at 7.4 s: on
+# these plates TALOS's wrists cannot carry Table 3's ratios (docs/control.md, per-phase feasibility).
 name: multi_contact_walk
 robot: ../robots/talos.yaml
 world: ../worlds/guardrail.yaml
