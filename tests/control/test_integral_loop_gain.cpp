@@ -3,6 +3,7 @@
 // prediction of the closed loop on the rigid-contact plant of `mcid bench tick`: JVRC-1's
 // 2-contact row, which diverged with a reflected rotor inertia J_r of 0.5 kg·m² on every joint
 // (a wrist yaw spun up within 8 ticks), is stable with its preset's per-joint J_r.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -161,6 +162,32 @@ TEST(IntegralLoopGain, Jvrc1UniformRotorInertiaDivergesInTheElbowWristYawPairAnd
   // The preset is the last row: J_r = 3, 0.2 on the yaw pair; a margin of 2.
   EXPECT_LE(jvrc1.gain(jvrc1.params.torque_law).gain, 1.0);
   EXPECT_EQ(jvrc1.benchSafetyEvents(jvrc1.params.torque_law), 0);
+}
+
+TEST(IntegralLoopGain, Jvrc1BenchDivergesAtThePredictedRateWithAlternatingSign) {
+  // J_r = 0.5 on every joint, tick by tick on the rigid-contact plant: s grows by |1 − dt μ|
+  // per tick and flips sign each tick (dt μ > 2). The wrist yaw's torque stays far below its
+  // 100 N·m rating until the mode has grown: the divergence, not a lack of torque.
+  const RobotAtStance jvrc1("jvrc1", "jvrc1/bipedal");
+  ControllerParams p = jvrc1.params;
+  p.torque_law.rotor_inertia = 0.5;
+  p.torque_law.rotor_inertia_joints.clear();
+  p.qp_time_limit_fraction = 0.0;
+  p.qp.settings.time_limit_us = 0.0;
+  const double predicted = jvrc1.gain(p.torque_law).gain - 1.0;
+  TickBenchSetup s = makeTickBenchSetup(jvrc1.model, jvrc1.robot, p, 2, 1.0);
+  const int wrist = 6 + jvrc1.model.jointIndex("R_WRIST_Y");
+  std::vector<double> v;
+  double max_torque = 0.0;
+  for (int k = 0; k <= 30; ++k) {
+    s.tick();
+    v.push_back(s.plant->velocity()[wrist]);
+    max_torque = std::max(max_torque, std::abs(s.output.joint_torques[wrist - 6]));
+  }
+  EXPECT_NEAR(std::pow(std::abs(v[30] / v[12]), 1.0 / 18.0), predicted, 0.03);
+  for (int k = 12; k < 30; ++k) EXPECT_LT(v[k] * v[k + 1], 0.0) << "tick " << k;
+  EXPECT_GT(std::abs(v[30]), 0.05);
+  EXPECT_LT(max_torque, 0.2);
 }
 
 TEST(IntegralLoopGain, PerJointRotorInertiaByNameOrPrefixAndAnUnknownJointIsNamed) {
