@@ -140,6 +140,43 @@ TEST(CmdRun, UnexpectedContactsAreInTheSummaryAndCanBeRequired) {
       << f["criteria_failure"];
 }
 
+// A simulated run does not let the wall clock change its physics: the preset's QP time budget
+// (here 1 µs, which the first, cold solve cannot meet) applies only with wall_clock_qp_budget,
+// as on the robot.
+TEST(CmdRun, TheQpTimeBudgetLeavesASimulatedRunAloneUnlessAsked) {
+  const std::string yaml = "robot: " + sourceRoot() + "/config/robots/talos.yaml\n" +
+                           "controller: {type: wbc, preset: bipedal, plan: hold, "
+                           "support_surfaces: [left_sole, right_sole]}\n"
+                           "duration: 0.3\nwall_clock_qp_budget: false\n";
+  const std::string run = "run " + writeTempFile("budget.yaml", yaml);
+  const std::string none = outDir("budget_none"), tiny = outDir("budget_tiny"),
+                    wall = outDir("budget_wall");
+  ASSERT_EQ(runMcid(run + " --out " + none + " --set controller.params.qp.time_limit_us=0 " +
+                    "--set controller.params.qp.time_limit_fraction=0")
+                .exit_code,
+            0);
+  const std::string tiny_budget = " --set controller.params.qp.time_limit_us=1";
+  ASSERT_EQ(runMcid(run + " --out " + tiny + tiny_budget).exit_code, 0);
+  runMcid(run + " --out " + wall + tiny_budget + " --set wall_clock_qp_budget=true");
+  const auto s_tiny = summaryOf(tiny), s_wall = summaryOf(wall);
+  EXPECT_EQ(s_tiny["metrics"]["qp_time_limits"], 0.0);
+  EXPECT_EQ(s_tiny["metrics"]["safe_command_ticks"], 0.0);
+  EXPECT_GT(s_wall["metrics"]["qp_time_limits"].get<double>(), 0.0) << "the wall-clock budget";
+  EXPECT_GT(s_wall["metrics"]["safe_command_ticks"].get<double>(), 0.0);
+  // Every logged signal but the wall-clock ones is the same as without a budget.
+  const LogTable a = readLog(none + "/log.h5"), b = readLog(tiny + "/log.h5");
+  ASSERT_EQ(a.names, b.names);
+  int compared = 0;
+  for (std::size_t c = 0; c < a.names.size(); ++c) {
+    const std::string& n = a.names[c];
+    if (n.find("_us") != std::string::npos || n == "deadline_miss") continue;
+    const auto col = static_cast<Eigen::Index>(c);
+    EXPECT_EQ((a.values.col(col) - b.values.col(col)).cwiseAbs().maxCoeff(), 0.0) << n;
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+}
+
 TEST(CmdRun, BadInputExitsTwoNamingTheCulprit) {
   const std::string hold = scenario("stand_hold.yaml");
   struct Case {

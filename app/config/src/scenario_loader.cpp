@@ -349,7 +349,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   applyOverrides(root, scenario_overrides);
   root.allowOnly({"name", "robot", "world", "controller", "duration", "rates", "seed",
                   "initial_state", "disturbances", "sensors", "fall", "criteria",
-                  "self_collision_pairs", "plant"});
+                  "self_collision_pairs", "plant", "wall_clock_qp_budget"});
   Scenario s;
   s.file = path;
   s.name = root.has("name") ? root["name"].asString() : std::filesystem::path(path).stem().string();
@@ -366,6 +366,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   if (root.has("world")) s.world = readWorld(root["world"]);
   s.controller = readController(root["controller"], s.robot, param_overrides);
   s.duration = positive(root, "duration", s.duration);
+  s.wall_clock_qp_budget = root.getBool("wall_clock_qp_budget", s.wall_clock_qp_budget);
   if (root.has("rates")) {
     const YamlNode rates = root["rates"];
     rates.allowOnly({"plant_hz", "control_hz"});

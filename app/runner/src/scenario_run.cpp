@@ -52,6 +52,13 @@ std::unique_ptr<Controller> makeWholeBodyController(const Scenario& s, const Mod
               << report.stop_reason << "), max ZMP error " << report.max_zmp_error << " m\n";
   ControllerParams params = c.wbc;
   params.control_period = 1.0 / s.control_hz;  // the QP budget's default is a fraction of it
+  if (!s.wall_clock_qp_budget) {
+    // Simulated time is not wall time: a tick the machine's load slows past the budget would get
+    // the safe command, and the same run would end differently on a busy machine. Every QP
+    // runs to its end; tick_us and deadline_miss still measure the wall clock.
+    params.qp.settings.time_limit_us = 0.0;
+    params.qp_time_limit_fraction = 0.0;
+  }
   return std::make_unique<WholeBodyController>(model, s.robot, std::move(plan),
                                                std::move(centroidal), params);
 }

@@ -99,6 +99,12 @@ struct Scenario {
   SuccessCriteria criteria;
   /// Link pairs that may collide with each other (self-collision is off otherwise).
   std::vector<std::pair<std::string, std::string>> self_collision_pairs;
+  /// The preset's QP time budget (qp.time_limit_us, qp.time_limit_fraction) on the wall clock,
+  /// as on the robot. false (the default): a simulated run solves every QP to its end, so the
+  /// machine's load never changes the physics (an over-budget tick would get the safe command);
+  /// its deadline misses are still counted. The budget's own behaviour is proven in closed loop
+  /// by tests/control/test_qp_budget_closed_loop.cpp.
+  bool wall_clock_qp_budget = false;
 };
 
 }  // namespace mcid
