@@ -4,8 +4,9 @@
 # (arm_*_2 +-0.1 rad: 0.8323 m at the guardrails' height, `mcid clearance` on this file); the
 # sway of the walk makes them hit the guardrails (the paper's Figure 4). Success: no fall, the
 # plan finishes, the final CoM within 5 cm of the plan, and the arms did meet the guardrails.
-# Measured: succeeds, final CoM 0.9 cm from the plan, yaw deviation up to 1.8 deg, 25 arm-guardrail
-# contact episodes from 1.56 s (test_collision_walks_slow).
+# Measured: the arms hit the guardrails from 1.56 s (11 episodes in the first 8 s,
+# test_collision_walks_slow); the walk itself is chaotic and does not finish robustly (1 of 6
+# runs with 0-0.01 deg of initial yaw succeeds; docs/control.md, "The scaffold walk is chaotic").
 name: scaffold_walk
 robot: ../robots/talos.yaml
 world: ../worlds/scaffold.yaml
