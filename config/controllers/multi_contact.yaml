@@ -8,6 +8,7 @@ tasks:
   feet:
     pose: {kp: 1000, kd: 100, weight: 10000}
     contact_weight: 0   # not in the paper: the pose weight while in support (0: pose.weight; issue 11.3)
+    support_target: planned   # not in the paper: the pose target in support, planned or touchdown (issue 11.3)
     admittance:
       null_space: true
       force: {kp: 5.0e-3, kd: 1.0e-4}
@@ -17,6 +18,7 @@ tasks:
   hands:
     pose: {kp: 1000, kd: 100, weight: 10000}
     contact_weight: 0
+    support_target: planned
     admittance:
       null_space: true
       force: {kp: 5.0e-2, kd: 1.0e-4}

@@ -189,6 +189,23 @@ void WholeBodyController::Impl::anchorAtTouchdown(int c,
   if (touchdown_anchored[k]) estimator_contacts[c].desired_position = touchdown_anchor[k];
 }
 
+void WholeBodyController::Impl::holdSupportAtTouchdown(EndEffector& e,
+                                                       const ContactLinkParams& link,
+                                                       const ContactReference& cr) {
+  // Issue 11.3: a support contact's pose task pulls the link towards the plan's placement; one
+  // that landed off it (or slid) is held by friction, and the PD's unrealisable acceleration
+  // becomes an internal force the QP did not plan. support_target: touchdown holds the pose the
+  // estimate saw when the F/T sensor registered the contact, until the plan releases it.
+  if (link.support_target != ContactAnchor::kTouchdown || !cr.enabled || cr.swinging) {
+    e.support_held = false;
+    return;
+  }
+  if (!e.support_held && contacts.state(e.contact).force_sensor_in_contact) {
+    e.support_pose = data->frames[static_cast<std::size_t>(e.slot.slot)].pose;
+    e.support_held = true;
+  }
+}
+
 void WholeBodyController::Impl::estimate(const RobotMeasurements& meas, double dt, bool reset) {
   applyContactReferences();
   const double yaw = follower.reference().base_yaw;
@@ -229,7 +246,7 @@ void WholeBodyController::Impl::updateReferences(double dt) {
   // End effectors: plan contacts follow their placement or swing; other hands hold their pose
   // relative to the base (compliant, low gains).
   const Transform X_WB{R_yaw, q.head<3>()};
-  for (const auto& e : effectors) {
+  for (auto& e : effectors) {
     FrameTarget& t = references.frames[static_cast<std::size_t>(e.slot.slot)];
     const ContactLinkParams& link = e.slot.hand ? params.hands : params.feet;
     // The contact weight while in support, ramped with the contact's activation (no weight step
@@ -241,6 +258,8 @@ void WholeBodyController::Impl::updateReferences(double dt) {
       const ContactReference& cr = ref.contacts[e.contact];
       t = cr.target;
       if (cr.enabled && !cr.swinging) support = cr.activation;
+      holdSupportAtTouchdown(e, link, cr);
+      if (e.support_held) t.pose = e.support_pose;
     } else {
       t = FrameTarget{};
       t.pose = X_WB * e.hold_in_base;
@@ -316,7 +335,10 @@ void WholeBodyController::start(const RobotMeasurements& m) {
       Eigen::AngleAxisd(s.follower.reference().base_yaw, Eigen::Vector3d::UnitZ())
           .toRotationMatrix();
   const Transform X_WB{R_yaw, s.estimator.configuration().head<3>()};
-  for (auto& e : s.effectors) e.hold_in_base = X_WB.inverse() * s.data->frames[e.slot.slot].pose;
+  for (auto& e : s.effectors) {
+    e.hold_in_base = X_WB.inverse() * s.data->frames[e.slot.slot].pose;
+    e.support_held = false;
+  }
   // Contacts the plan adds later (hands reaching for plates) start from where they are.
   std::vector<Transform> start_poses(static_cast<std::size_t>(s.contacts.size()));
   for (const auto& e : s.effectors)

@@ -36,6 +36,10 @@ struct WholeBodyController::Impl {
     EffectorSlot slot;
     int contact = -1;        ///< index in the contact set, -1 if the plan does not use it
     Transform hold_in_base;  ///< hands outside the plan keep their initial pose in the base frame
+    /// With support_target = touchdown: the surface's estimated pose when its contact was
+    /// registered, and whether it is held (from then to the contact's release).
+    Transform support_pose;
+    bool support_held = false;
   };
 
   const Model& model;
@@ -103,6 +107,9 @@ struct WholeBodyController::Impl {
   void updateModel(const RobotMeasurements& meas);
   void applyContactReferences();
   void anchorAtTouchdown(int c, const ContactReference& cr, const ContactState& s);
+  void holdSupportAtTouchdown(EndEffector& e,
+                              const ContactLinkParams& link,
+                              const ContactReference& cr);
   void updateReferences(double dt);
   void updateTasks(double dt);
   /// The safe command for this tick, with the reason; returns the status.

@@ -66,6 +66,19 @@ TEST(ControllerParamsLoader, ContactWeightIsSelectableInTheMultiContactPreset) {
   EXPECT_EQ(p.feet.poseTaskWeight(), p.feet.pose.weight);
 }
 
+// A support contact's pose target (issue 11.3): the plan's placement by default, the pose at
+// touchdown on request; the multi-contact preset lists the key so that --set reaches it.
+TEST(ControllerParamsLoader, SupportTargetIsSelectableInTheMultiContactPreset) {
+  const ControllerParams p = config::loadControllerParams(
+      config::controllerPresetPath("multi_contact"), {"tasks.feet.support_target=touchdown"});
+  EXPECT_EQ(p.feet.support_target, ContactAnchor::kTouchdown);
+  EXPECT_EQ(p.hands.support_target, ContactAnchor::kPlanned);
+  EXPECT_NE(errorOf("tasks: {hands: {support_target: sideways}}")
+                .find("tasks.hands.support_target: expected 'planned' or 'touchdown', got "
+                      "'sideways'"),
+            std::string::npos);
+}
+
 TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
   EXPECT_NE(errorOf("tasks: {posture: {kp: 1, kpp: 2}}").find("tasks.posture.kpp: unknown key"),
             std::string::npos);

@@ -45,10 +45,15 @@ void readFrameTask(const YamlNode& n, FrameTaskParams& p, bool allow_frame = fal
 }
 
 void readContactLink(const YamlNode& n, ContactLinkParams& p) {
-  n.allowOnly({"pose", "contact_weight", "admittance", "local_cop"});
+  n.allowOnly({"pose", "contact_weight", "support_target", "admittance", "local_cop"});
   if (n.has("pose")) readFrameTask(n["pose"], p.pose);
   p.contact_weight = n.getDouble("contact_weight", p.contact_weight);
   if (p.contact_weight < 0.0) n["contact_weight"].fail("contact_weight must be >= 0");
+  const bool held = p.support_target == ContactAnchor::kTouchdown;
+  const std::string target = n.getString("support_target", held ? "touchdown" : "planned");
+  if (target != "planned" && target != "touchdown")
+    n["support_target"].fail("expected 'planned' or 'touchdown', got '" + target + "'");
+  p.support_target = target == "touchdown" ? ContactAnchor::kTouchdown : ContactAnchor::kPlanned;
   if (n.has("admittance")) {
     const YamlNode a = n["admittance"];
     a.allowOnly({"null_space", "force", "moment", "weight", "mask", "derivative_cutoff_hz"});

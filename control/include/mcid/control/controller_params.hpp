@@ -30,6 +30,12 @@ struct ContactLinkParams {
   /// 11.3: a contact weighing 1e4 against the CoM task's 1e10 lets the QP buy CoM acceleration
   /// with contact accelerations the closed chain cannot realise.
   double contact_weight = 0.0;
+  /// The pose task's target while the link is a support contact: the plan's placement
+  /// (kPlanned, the paper's) or the link's estimated pose when its F/T sensor registered the
+  /// contact (kTouchdown), held until the contact is released: a contact that landed off its
+  /// plan is then not pulled towards it (issue 11.3; docs/control.md, "Section 5.2 in closed
+  /// loop").
+  ContactAnchor support_target = ContactAnchor::kPlanned;
   /// The weight the link's pose task is built with: max(pose.weight, contact_weight).
   double poseTaskWeight() const {
     return contact_weight > pose.weight ? contact_weight : pose.weight;
