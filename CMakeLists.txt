@@ -15,22 +15,27 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BUILD_SHARED_LIBS "Build mcid's libraries as shared libraries" ON)
 option(MCID_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MCID_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(MCID_BUILD_PYTHON "Build the Python bindings (import mcid; needs pybind11-dev)" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(McidDependencies)
 include(McidModule)
+include(McidCompileOptions)
 
 # Where the shipped robot and configuration live, for tools and tests run from the build tree.
 set(MCID_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# Modules in dependency order: model -> optimization -> planning -> control -> bullet_sim -> app.
-set(MCID_MODULES model optimization planning control bullet_sim)
+# Modules in dependency order: core -> {model, optimization} -> planning -> control -> bullet_sim
+# -> app. The solver library (optimization) does not depend on the rigid-body model.
+set(MCID_MODULES core model optimization planning control testing bullet_sim)
 set(mcid_umbrella_deps "")
 foreach(module IN LISTS MCID_MODULES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
-    list(APPEND mcid_umbrella_deps mcid::${module})
+    if(NOT module STREQUAL "testing")  # the test rig is not part of the umbrella
+      list(APPEND mcid_umbrella_deps mcid::${module})
+    endif()
   endif()
 endforeach()
 add_subdirectory(app)  # mcid::config (the one YAML reader) and the `mcid` executable
@@ -45,6 +50,9 @@ install(TARGETS mcid_all EXPORT mcid-targets)
 if(MCID_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MCID_BUILD_PYTHON)
+  add_subdirectory(python)  # `import mcid`
 endif()
 if(MCID_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -19,13 +19,14 @@ packages=(
   libhdf5-dev zlib1g-dev   # run logs: HDF5 with deflate (bullet_sim/log_file)
   python3-h5py             # plots read the HDF5 logs (app/plots)
   libgtest-dev libbenchmark-dev       # tests and benchmarks
-  libmujoco-dev            # independent dynamics oracle (tests only)
+  libmujoco-dev libqhull-dev  # MuJoCo, the dynamics oracle (tests only); its CMake config names qhull's headers
   python3-matplotlib       # PNG plots of runs
   parallel                 # runs of `mcid campaign` / `mcid reproduce` (GNU parallel)
   openssh-client openssh-server  # campaigns over ssh (--sshloginfile) and their test
   chromium                 # the replay page's headless-browser test (tests/replay)
   pybind11-dev python3-dev # the Python bindings (python/)
   python3-numpy python3-pytest python3-pandas  # their tests and the example script
+  clang-format-14          # the format gate of CI (scripts/format.sh --check)
 )
 # The replay viewer bundles three.js from npm at configure time (app/replay/viewer). Debian's npm
 # is only added when no npm is on PATH (a NodeSource nodejs ships its own and conflicts with it).

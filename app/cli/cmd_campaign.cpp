@@ -1,10 +1,10 @@
 // mcid campaign CAMPAIGN.yaml — Monte-Carlo robustness: one `mcid run` per seed × condition,
 // through GNU parallel (or a Slurm job array), merged into fall rates with their intervals.
 #include <cstdio>
-#include <memory>
-#include <optional>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <thread>
 
 #include "campaign/campaign_report.hpp"
@@ -13,7 +13,7 @@
 #include "commands.hpp"
 
 #include "mcid/config/campaign_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::cli {
 
@@ -99,11 +99,10 @@ int campaign(const CampaignLine& line) {
   const CampaignOutcome outcome = writeCampaignReport(campaign, runs, out_dir);
   for (const auto& c : outcome.conditions) {
     const auto [lo, hi] = wilsonInterval(c.falls, c.with_summary);
-    std::printf("  %s [%s]: %d/%d fell (%.1f %%, 95 %% interval %.1f-%.1f %%)%s\n",
-                c.study.c_str(), c.condition.c_str(), c.falls, c.with_summary,
-                100.0 * c.fallRate(), 100.0 * lo, 100.0 * hi,
-                c.missed > 0 ? (", " + std::to_string(c.missed) + " missed criteria").c_str()
-                             : "");
+    std::printf("  %s [%s]: %d/%d fell (%.1f %%, 95 %% interval %.1f-%.1f %%)%s\n", c.study.c_str(),
+                c.condition.c_str(), c.falls, c.with_summary, 100.0 * c.fallRate(), 100.0 * lo,
+                100.0 * hi,
+                c.missed > 0 ? (", " + std::to_string(c.missed) + " missed criteria").c_str() : "");
   }
   std::cout << "  " << out_dir << "/report.md, " << out_dir << "/runs.jsonl\n";
   if (outcome.errors > 0)

@@ -13,9 +13,9 @@
 #include "mcid/bullet_sim/initial_configuration.hpp"
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/config/scenario_loader.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/collision_extent.hpp"
 #include "mcid/model/data.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
@@ -28,7 +28,8 @@ const char* const kClearanceUsage =
     "posture task then holds — within the height band of every passage of the scenario's world\n"
     "(scaffold guardrails, entrance posts), from the collision shapes the plant uses, and the\n"
     "clearance per side that leaves (inner face minus the robot's reach, each side).\n"
-    "  --set K=V       override a scalar of the scenario file (e.g. --set world.scaffold.width=0.9)\n"
+    "  --set K=V       override a scalar of the scenario file (e.g. --set "
+    "world.scaffold.width=0.9)\n"
     "  --slab Z0,Z1    also report the width within z0 <= z <= z1 (m, world)\n"
     "  --json          machine-readable output\n";
 
@@ -101,7 +102,8 @@ int run(const ClearanceLine& line) {
                   p.z_min, p.z_max, p.width());
     text += buf + describe(model, e);
     if (!e.empty) {
-      std::snprintf(buf, sizeof buf, "; clearance left %.4f m, right %.4f m, centred %.4f m per side",
+      std::snprintf(buf, sizeof buf,
+                    "; clearance left %.4f m, right %.4f m, centred %.4f m per side",
                     p.y_left - e.max, e.min - p.y_right, 0.5 * (p.width() - e.width()));
       text += buf;
     }
@@ -110,7 +112,8 @@ int run(const ClearanceLine& line) {
   out["slabs"] = nlohmann::ordered_json::array();
   for (const std::string& slab : line.slabs) {
     const auto z = parseNumberList(slab, "--slab " + slab);
-    if (z.size() != 2 || !(z[0] <= z[1])) throw UsageError("--slab " + slab + ": expected Z0,Z1 with Z0 <= Z1");
+    if (z.size() != 2 || !(z[0] <= z[1]))
+      throw UsageError("--slab " + slab + ": expected Z0,Z1 with Z0 <= Z1");
     const SlabExtent e = collisionExtentInSlab(model, data, z[0], z[1]);
     skipped = e.skipped_meshes;
     nlohmann::ordered_json j;
@@ -125,7 +128,8 @@ int run(const ClearanceLine& line) {
   if (world.passages.empty() && line.slabs.empty())
     text += "  (the world has no passage; give --slab Z0,Z1)\n";
   if (skipped > 0)
-    text += "  note: " + std::to_string(skipped) + " mesh collision shapes carry no geometry here\n";
+    text +=
+        "  note: " + std::to_string(skipped) + " mesh collision shapes carry no geometry here\n";
   out["skipped_meshes"] = skipped;
   if (line.json)
     std::cout << out.dump(2) << "\n";

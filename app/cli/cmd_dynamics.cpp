@@ -3,16 +3,16 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"
 #include <nlohmann/json.hpp>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/all_terms.hpp"
 #include "mcid/model/configuration.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
 namespace mcid::cli {

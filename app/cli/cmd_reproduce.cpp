@@ -1,22 +1,21 @@
 // mcid reproduce — every row of the paper's outcome table (sections 5.1-5.3), run and reported
 // beside the paper's outcome, with the paper's figures where they apply.
-#include <memory>
-#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "campaign/parallel_runner.hpp"
 #include "campaign/run_plan.hpp"
 #include "commands.hpp"
+#include <nlohmann/json.hpp>
 
 #include "mcid/config/outcome_table_loader.hpp"
 #include "mcid/config/paths.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::cli {
 
@@ -36,7 +35,8 @@ const char* const kReproduceUsage =
     "  --quick        only the fast rows (the flat-floor ones: a few minutes)\n"
     "  --table FILE   another outcome table\n"
     "  --readme FILE  replace the table between the `mcid reproduce` markers of FILE (README.md)\n"
-    "exit status: 0 every row agrees with the paper, 1 a row differs or could not run, 2 bad input\n";
+    "exit status: 0 every row agrees with the paper, 1 a row differs or could not run, 2 bad "
+    "input\n";
 
 namespace {
 
@@ -151,8 +151,8 @@ int reproduce(const ReproduceLine& line) {
   }
   for (const auto& f : table.cfr_figures) {
     if (quick && !f.quick) continue;
-    const std::string png = figures + "/fig" + (f.figure < 10 ? "0" : "") +
-                            std::to_string(f.figure) + "_cfr.png";
+    const std::string png =
+        figures + "/fig" + (f.figure < 10 ? "0" : "") + std::to_string(f.figure) + "_cfr.png";
     if (!std::filesystem::exists(png))
       commands.push_back(shellQuote(mcid) + " cfr --plan " + shellQuote(f.plan) + " --png " +
                          shellQuote(png) + " > " + shellQuote(png + ".log") + " 2>&1");
@@ -195,16 +195,20 @@ int reproduce(const ReproduceLine& line) {
       } else if (summary.value("fell", false)) {
         status = "fell";
         mcid_outcome = "fell at " + cell(summary["fall_time"], 2, " s");
-        if (summary.contains("fall_reason")) mcid_outcome += ": " + summary["fall_reason"].get<std::string>();
+        if (summary.contains("fall_reason"))
+          mcid_outcome += ": " + summary["fall_reason"].get<std::string>();
       } else if (!summary.value("success", false)) {
         status = "missed_criteria";
-        mcid_outcome = "finished, missed its criteria: " + summary.value("criteria_failure", std::string());
+        mcid_outcome =
+            "finished, missed its criteria: " + summary.value("criteria_failure", std::string());
       } else {
         status = "success";
         mcid_outcome = "success";
       }
       if (!summary.is_null()) agrees = summary.value("success", false) == r.paper_success;
-      entry["mcid"] = {{"status", status}, {"outcome", mcid_outcome}, {"summary", summary},
+      entry["mcid"] = {{"status", status},
+                       {"outcome", mcid_outcome},
+                       {"summary", summary},
                        {"command", "mcid run " + shown(r.scenario) + [&] {
                           std::string s;
                           for (const auto& set : r.sets) s += " --set " + set;
@@ -215,8 +219,10 @@ int reproduce(const ReproduceLine& line) {
     const json ratio = metric(summary, {"ratio_error_steady_max", "ratio_error_max"});
     const json contacts = metric(summary, {"unexpected_contacts", "unexpected_contact_count"});
     const json fall = summary.is_null() ? json(nullptr) : summary.value("fall_time", json(nullptr));
-    entry["metrics"] = {{"final_com_error", com}, {"ratio_error", ratio},
-                        {"fall_time", fall}, {"unexpected_contacts", contacts}};
+    entry["metrics"] = {{"final_com_error", com},
+                        {"ratio_error", ratio},
+                        {"fall_time", fall},
+                        {"unexpected_contacts", contacts}};
     entry["agrees"] = agrees;
     if (agrees != true) ++disagreements;
     json figure_list = json::array();
@@ -225,24 +231,30 @@ int reproduce(const ReproduceLine& line) {
       const std::string to = figures + "/fig" + (number < 10 ? "0" : "") + std::to_string(number) +
                              "_" + r.id + ".png";
       const bool present = row.runnable && std::filesystem::exists(from);
-      if (present) std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing);
-      figure_list.push_back({{"figure", number}, {"file", present ? shown(to) : ""},
-                             {"present", present}});
+      if (present)
+        std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing);
+      figure_list.push_back(
+          {{"figure", number}, {"file", present ? shown(to) : ""}, {"present", present}});
     }
     entry["figures"] = figure_list;
     results["rows"].push_back(entry);
     md << "| " << r.section << " | " << r.description << " | "
        << (r.paper_success ? "success" : "failure") << ": " << r.paper_outcome << " | "
-       << mcid_outcome << " | " << (agrees.is_null() ? "–" : agrees.get<bool>() ? "yes" : "**no**")
+       << mcid_outcome << " | "
+       << (agrees.is_null()     ? "–"
+           : agrees.get<bool>() ? "yes"
+                                : "**no**")
        << " | " << cell(com, 3, " m") << " | " << cell(ratio, 3) << " | "
        << (fall.is_null() ? "–" : cell(fall, 2, " s")) << " | " << cell(contacts, 0) << " |\n";
   }
   for (const auto& f : table.cfr_figures) {
     if (quick && !f.quick) continue;
-    const std::string png = figures + "/fig" + (f.figure < 10 ? "0" : "") +
-                            std::to_string(f.figure) + "_cfr.png";
-    results["cfr_figures"].push_back({{"figure", f.figure}, {"plan", shown(f.plan)},
-                                      {"file", shown(png)}, {"present", std::filesystem::exists(png)}});
+    const std::string png =
+        figures + "/fig" + (f.figure < 10 ? "0" : "") + std::to_string(f.figure) + "_cfr.png";
+    results["cfr_figures"].push_back({{"figure", f.figure},
+                                      {"plan", shown(f.plan)},
+                                      {"file", shown(png)},
+                                      {"present", std::filesystem::exists(png)}});
   }
   const std::string table_md = md.str();
   {

@@ -9,8 +9,8 @@
 #include <Eigen/Eigenvalues>
 #include <LinearMath/btConvexHullComputer.h>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/configuration.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/mesh.hpp"
 
 namespace mcid::detail {
@@ -204,7 +204,7 @@ BulletRobot::BulletRobot(
   world_.addMultiBody(body_.get());
 
   // The filter must be in place before the colliders enter the broadphase, or the pairs that
-  // already overlap (TALOS's thigh boxes do at rest) are cached unfiltered.
+  // already overlap (e.g. thigh boxes at rest) are cached unfiltered.
   if (!self_collision_links.empty()) {
     self_collision_filter_ =
         std::make_unique<SelfCollisionFilter>(body_.get(), self_collision_links);

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
+#include "mcid/core/random.hpp"
 
 namespace mcid {
 
@@ -13,13 +14,13 @@ Model perturbedModel(const Model& model, const ModelErrorConfig& error, std::uin
                       "model error: expected relative errors in [0, 1), got ", e);
   // Its own stream (not the sensor noise's): a run's robot does not change with its noise.
   std::mt19937_64 rng(seed ^ 0x6d6f64656c457272ULL);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto unit = [&rng] { return uniformReal(rng, -1.0, 1.0); };
   std::vector<Body> bodies = model.bodies();
   for (Body& b : bodies) {
     SpatialInertia& I = b.inertia;
-    const double mass_factor = 1.0 + error.mass * unit(rng);
-    const double inertia_factor = 1.0 + error.inertia * unit(rng);
-    const Eigen::Vector3d com_offset(unit(rng), unit(rng), unit(rng));
+    const double mass_factor = 1.0 + error.mass * unit();
+    const double inertia_factor = 1.0 + error.inertia * unit();
+    const Eigen::Vector3d com_offset(unit(), unit(), unit());
     if (I.mass <= 0.0) continue;
     const double gyration = std::sqrt(std::max(0.0, I.inertia.trace()) / (2.0 * I.mass));
     I.com += error.com * gyration * com_offset;

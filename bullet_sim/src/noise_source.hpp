@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "mcid/bullet_sim/sensor_noise.hpp"
+#include "mcid/core/random.hpp"
 
 namespace mcid::detail {
 
@@ -19,23 +20,24 @@ class NoiseSource {
               std::uint64_t seed,
               const std::vector<std::string>& force_sensors)
       : config_(config), rng_(seed) {
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
     for (int i = 0; i < 3; ++i) {
-      gyro_bias_[i] = config.gyro_bias * unit(rng_);
-      accelerometer_bias_[i] = config.accelerometer_bias * unit(rng_);
+      gyro_bias_[i] = config.gyro_bias * uniformReal(rng_, -1.0, 1.0);
+      accelerometer_bias_[i] = config.accelerometer_bias * uniformReal(rng_, -1.0, 1.0);
     }
     for (const auto& name : force_sensors) {
       ForceTorqueChannel channel;
       channel.noise = config.forceTorqueFor(name);
-      for (int i = 0; i < 3; ++i) channel.force_bias[i] = channel.noise.force_bias * unit(rng_);
-      for (int i = 0; i < 3; ++i) channel.torque_bias[i] = channel.noise.torque_bias * unit(rng_);
+      for (int i = 0; i < 3; ++i)
+        channel.force_bias[i] = channel.noise.force_bias * uniformReal(rng_, -1.0, 1.0);
+      for (int i = 0; i < 3; ++i)
+        channel.torque_bias[i] = channel.noise.torque_bias * uniformReal(rng_, -1.0, 1.0);
       ft_.push_back(channel);
     }
   }
 
   const SensorNoiseConfig& config() const { return config_; }
 
-  double gaussian(double stddev) { return stddev > 0.0 ? stddev * normal_(rng_) : 0.0; }
+  double gaussian(double stddev) { return stddev > 0.0 ? stddev * standardNormal(rng_) : 0.0; }
   Eigen::Vector3d gaussian3(double stddev) {
     return {gaussian(stddev), gaussian(stddev), gaussian(stddev)};
   }
@@ -53,7 +55,6 @@ class NoiseSource {
   };
   SensorNoiseConfig config_;
   std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d accelerometer_bias_ = Eigen::Vector3d::Zero();
   std::vector<ForceTorqueChannel> ft_;

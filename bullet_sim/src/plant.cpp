@@ -9,10 +9,10 @@
 #include "noise_source.hpp"
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 
+#include "mcid/core/errors.hpp"
 #include "mcid/model/configuration.hpp"
 #include "mcid/model/data.hpp"
 #include "mcid/model/dynamics.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 
@@ -59,19 +59,18 @@ struct Plant::Impl {
     MCID_THROW_UNLESS(std::isfinite(o.joint_velocity.cutoff_hz) && o.joint_velocity.cutoff_hz >= 0,
                       InputError, "plant: joint velocity cutoff_hz: expected a number >= 0, got ",
                       o.joint_velocity.cutoff_hz);
-    MCID_THROW_UNLESS(
-        std::isfinite(o.noise.encoder_resolution) && o.noise.encoder_resolution >= 0, InputError,
-        "plant: encoder_resolution: expected a number >= 0, got ", o.noise.encoder_resolution);
+    MCID_THROW_UNLESS(std::isfinite(o.noise.encoder_resolution) && o.noise.encoder_resolution >= 0,
+                      InputError, "plant: encoder_resolution: expected a number >= 0, got ",
+                      o.noise.encoder_resolution);
     body_has_surface.assign(static_cast<std::size_t>(m.bodyCount()), 0);
     for (const std::string& name : o.expected_surfaces)
       MCID_THROW_UNLESS(r.surfaceIndex(name) >= 0, InputError, "plant: expected surface '", name,
                         "' is not a surface of robot '", r.name, "'");
     for (const auto& s : r.surfaces) {
       const FrameIndex f = m.frameIndex(s.frame, "robot surface '" + s.name + "'");
-      const bool expected =
-          o.expected_surfaces.empty() ||
-          std::find(o.expected_surfaces.begin(), o.expected_surfaces.end(), s.name) !=
-              o.expected_surfaces.end();
+      const bool expected = o.expected_surfaces.empty() ||
+                            std::find(o.expected_surfaces.begin(), o.expected_surfaces.end(),
+                                      s.name) != o.expected_surfaces.end();
       surfaces.push_back({m.frame(f).body, {}, expected});
       surface_frames.push_back(f);
       body_has_surface[static_cast<std::size_t>(m.frame(f).body)] = 1;
@@ -158,7 +157,7 @@ struct Plant::Impl {
   }
 
   /// The colliding self-collision pairs must start apart: an overlap would be resolved by one
-  /// violent depenetration impulse (coarse boxes, e.g. TALOS's torso box around its shoulders).
+  /// violent depenetration impulse (coarse boxes, e.g. a torso box around the shoulders).
   void checkSelfCollisionPairsApart() {
     if (options.self_collision_pairs.empty()) return;
     btMultiBodyDynamicsWorld& w = bullet.world();
@@ -174,7 +173,8 @@ struct Plant::Impl {
         depth = std::min(depth, static_cast<double>(manifold->getContactPoint(i).getDistance()));
       MCID_THROW_UNLESS(depth > -1e-3, InputError, "plant: self-collision pair (",
                         model.body(a).name, ", ", model.body(b).name, ") overlaps by ",
-                        -1e3 * depth, " mm at the start posture: drop the pair or move the limbs apart");
+                        -1e3 * depth,
+                        " mm at the start posture: drop the pair or move the limbs apart");
     }
   }
 

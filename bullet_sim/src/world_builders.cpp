@@ -4,7 +4,8 @@
 #include <random>
 #include <string>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
+#include "mcid/core/random.hpp"
 
 namespace mcid {
 
@@ -71,13 +72,12 @@ void addUneven(const WorldConfig& cfg, std::uint64_t seed, WorldGeometry& w) {
   requirePositive(p.entrance_height, "uneven.entrance_height");
   requirePositive(p.post_thickness, "uneven.post_thickness");
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> height(0.0, p.amplitude);
   const int nx = static_cast<int>(std::ceil(p.length / p.tile_size - 1e-9));
   const int ny = static_cast<int>(std::ceil(2.0 * p.half_width / p.tile_size - 1e-9));
   const double sink = 0.05;  // tiles reach into the floor so that no gap opens under them
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
-      const double h = p.amplitude > 0.0 ? height(rng) : 0.0;
+      const double h = p.amplitude > 0.0 ? uniformReal(rng, 0.0, p.amplitude) : 0.0;
       const double x = p.start_x + (i + 0.5) * p.tile_size;
       const double y = -p.half_width + (j + 0.5) * p.tile_size;
       w.boxes.push_back(box("tile_" + std::to_string(i) + "_" + std::to_string(j),
@@ -108,7 +108,10 @@ void addGuardrail(const WorldConfig& cfg, WorldGeometry& w) {
   requirePositive(p.post_spacing, "guardrail.post_spacing");
   MCID_THROW_UNLESS(p.y_max > p.y_min, InputError, "world: guardrail.y_max: expected > y_min, got ",
                     p.y_max);
-  const Eigen::Vector3d n = guardrailPlateNormal();
+  MCID_THROW_UNLESS(std::isfinite(p.slope_deg) && p.slope_deg >= 0.0 && p.slope_deg < 90.0,
+                    InputError, "world: guardrail.slope_deg: expected a number in [0, 90), got ",
+                    p.slope_deg);
+  const Eigen::Vector3d n = guardrailPlateNormal(p.slope_deg);
   const Eigen::Vector3d up_slope(n.z(), 0.0,
                                  -n.x());  // along the plate, rising away from the robot
   Eigen::Matrix3d axes;
@@ -139,9 +142,9 @@ void addGuardrail(const WorldConfig& cfg, WorldGeometry& w) {
 
 }  // namespace
 
-Eigen::Vector3d guardrailPlateNormal() {
-  const double s = std::sqrt(0.5);
-  return {-s, 0.0, s};
+Eigen::Vector3d guardrailPlateNormal(double slope_deg) {
+  const double beta = slope_deg * M_PI / 180.0;
+  return {-std::sin(beta), 0.0, std::cos(beta)};
 }
 
 WorldGeometry buildWorld(const WorldConfig& config, std::uint64_t seed) {

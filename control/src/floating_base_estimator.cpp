@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 
@@ -34,7 +34,8 @@ void FloatingBaseEstimator::relativeKinematics(const RobotMeasurements& m) {
   X_BI_ = framePose(model_, data_, imu_frame_);
   imu_velocity_rel_ = frameVelocity(model_, data_, imu_frame_);
   // The gyro measures the IMU's angular velocity: ω_B = R_BI ω_I − ω_I/B (joint-induced part).
-  omega_base_ = X_BI_.rotation * (m.imu.angular_velocity - gyro_bias_) - imu_velocity_rel_.tail<3>();
+  omega_base_ =
+      X_BI_.rotation * (m.imu.angular_velocity - gyro_bias_) - imu_velocity_rel_.tail<3>();
 }
 
 void FloatingBaseEstimator::estimateTranslation(const std::vector<EstimatorContact>& contacts) {
@@ -75,7 +76,8 @@ void FloatingBaseEstimator::calibrateImu(const RobotMeasurements& m,
   const Eigen::Matrix3d R_WB =
       support->desired_rotation * framePose(model_, data_, support->frame).rotation.transpose();
   const Eigen::Matrix3d R_WI = R_WB * X_BI_.rotation;
-  const Eigen::Vector3d expected = R_WI.transpose() * Eigen::Vector3d(0.0, 0.0, params_.tilt.gravity);
+  const Eigen::Vector3d expected =
+      R_WI.transpose() * Eigen::Vector3d(0.0, 0.0, params_.tilt.gravity);
   bias_sum_ += m.imu.linear_acceleration - expected;
   // The support does not turn in the world, so the base turns at −ω_l/B and the IMU at that plus
   // its own ω_I/B: what an unbiased gyro reads while the legs still move (settling on the soles).

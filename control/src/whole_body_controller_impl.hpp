@@ -49,6 +49,11 @@ struct WholeBodyController::Impl {
   PlanFollower follower;
   FloatingBaseEstimator estimator;
   std::vector<EstimatorContact> estimator_contacts;
+  /// Per contact, with estimator.anchor = touchdown: its estimated position when it touched down
+  /// (horizontal; z stays the plan's), and whether it is held (from touchdown to release).
+  std::vector<Eigen::Vector3d> touchdown_anchor;
+  std::vector<char> touchdown_anchored;
+  bool estimator_started = false;            ///< the contacts' poses exist (after the first tick)
   std::vector<std::unique_ptr<Task>> tasks;  ///< makeControllerTasks, in QP order
   TaskReferences references;                 ///< what the tasks read this tick
   JointLimits joint_limits;
@@ -78,8 +83,7 @@ struct WholeBodyController::Impl {
          log_qp_status = 0, log_qp_iterations = 0, log_qp_us = 0, log_qp_backend = 0,
          log_qp_fallback = 0, log_safety = 0, log_fault = 0, log_antiwindup = 1,
          log_integral_joint_norm = 0, log_integral_base_norm = 0, log_velocity_error_norm = 0,
-         log_clock_rate = 1,
-         log_tick_us = 0, log_deadline_miss = 0;
+         log_clock_rate = 1, log_tick_us = 0, log_deadline_miss = 0;
   Eigen::MatrixXd log_ratios;   ///< 9 × contacts: desired, reference, measured σ (x, y, z each)
   Eigen::MatrixXd log_contact;  ///< 2 × contacts: enabled, activation
   Eigen::MatrixXd log_wrench_ref, log_wrench_meas;     ///< 6 × contacts, world at the anchor
@@ -98,6 +102,7 @@ struct WholeBodyController::Impl {
   void estimate(const RobotMeasurements& meas, double dt, bool reset);
   void updateModel(const RobotMeasurements& meas);
   void applyContactReferences();
+  void anchorAtTouchdown(int c, const ContactReference& cr, const ContactState& s);
   void updateReferences(double dt);
   void updateTasks(double dt);
   /// The safe command for this tick, with the reason; returns the status.

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid {
 
@@ -38,20 +38,40 @@ void addPolytope(const std::array<Eigen::Vector3d, NV>& v,
   }
 }
 
-void addBox(const Transform& X, const Eigen::Vector3d& half, double z_min, double z_max,
-            const Eigen::Vector3d& d, BodyIndex body, SlabExtent& out) {
+void addBox(const Transform& X,
+            const Eigen::Vector3d& half,
+            double z_min,
+            double z_max,
+            const Eigen::Vector3d& d,
+            BodyIndex body,
+            SlabExtent& out) {
   std::array<Eigen::Vector3d, 8> v;
   for (int i = 0; i < 8; ++i)
     v[i] = X.apply(Eigen::Vector3d((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
                                    (i & 4) ? half.z() : -half.z()));
-  static const std::array<std::array<int, 2>, 12> edges{{{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2},
-                                                         {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5},
-                                                         {2, 6}, {3, 7}}};
+  static const std::array<std::array<int, 2>, 12> edges{{{0, 1},
+                                                         {2, 3},
+                                                         {4, 5},
+                                                         {6, 7},
+                                                         {0, 2},
+                                                         {1, 3},
+                                                         {4, 6},
+                                                         {5, 7},
+                                                         {0, 4},
+                                                         {1, 5},
+                                                         {2, 6},
+                                                         {3, 7}}};
   addPolytope(v, edges, z_min, z_max, d, body, out);
 }
 
-void addCylinder(const Transform& X, double radius, double length, double z_min, double z_max,
-                 const Eigen::Vector3d& d, BodyIndex body, SlabExtent& out) {
+void addCylinder(const Transform& X,
+                 double radius,
+                 double length,
+                 double z_min,
+                 double z_max,
+                 const Eigen::Vector3d& d,
+                 BodyIndex body,
+                 SlabExtent& out) {
   std::array<Eigen::Vector3d, 2 * kCylinderSides> v;
   std::array<std::array<int, 2>, 3 * kCylinderSides> edges;
   for (int k = 0; k < kCylinderSides; ++k) {
@@ -67,8 +87,13 @@ void addCylinder(const Transform& X, double radius, double length, double z_min,
   addPolytope(v, edges, z_min, z_max, d, body, out);
 }
 
-void addSphere(const Eigen::Vector3d& c, double radius, double z_min, double z_max,
-               const Eigen::Vector3d& d, BodyIndex body, SlabExtent& out) {
+void addSphere(const Eigen::Vector3d& c,
+               double radius,
+               double z_min,
+               double z_max,
+               const Eigen::Vector3d& d,
+               BodyIndex body,
+               SlabExtent& out) {
   // The sphere's widest circle inside the slab is at the slab height closest to its centre.
   const double dz = c.z() < z_min ? z_min - c.z() : (c.z() > z_max ? c.z() - z_max : 0.0);
   if (dz > radius) return;

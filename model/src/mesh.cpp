@@ -15,7 +15,7 @@
 #include <Eigen/Geometry>
 #include <tinyxml.h>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid {
 

@@ -6,9 +6,10 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include "mcid/core/errors.hpp"
+#include "mcid/core/random.hpp"
 #include "mcid/model/com.hpp"
 #include "mcid/model/configuration.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/jacobians.hpp"
 #include "mcid/model/kinematics.hpp"
@@ -29,6 +30,13 @@ StancePostureResult descend(const Model& model,
   Data data(model);
   StancePostureResult result;
   result.q = q_start;
+  // The joint range the IK may use: each limit pulled in by the margin (never past the middle).
+  const Eigen::VectorXd mid = 0.5 * (model.lowerPositionLimits() + model.upperPositionLimits());
+  const Eigen::VectorXd lower =
+      (model.lowerPositionLimits().array() + settings.limit_margin).min(mid.array()).matrix();
+  const Eigen::VectorXd upper =
+      (model.upperPositionLimits().array() - settings.limit_margin).max(mid.array()).matrix();
+  for (int j = 0; j < nj; ++j) result.q[7 + j] = std::clamp(result.q[7 + j], lower[j], upper[j]);
   Eigen::MatrixXd J(rows, nv), Jf(6, nv);
   Eigen::VectorXd e(rows);
   double last_step = std::numeric_limits<double>::infinity();
@@ -73,8 +81,8 @@ StancePostureResult descend(const Model& model,
       bool blocked = false;
       for (int j = 0; j < nj; ++j) {
         const double qj = result.q[7 + j], d = delta[6 + j];
-        if (free[6 + j] > 0.0 && ((qj <= model.lowerPositionLimits()[j] + 1e-9 && d < 0.0) ||
-                                  (qj >= model.upperPositionLimits()[j] - 1e-9 && d > 0.0))) {
+        if (free[6 + j] > 0.0 &&
+            ((qj <= lower[j] + 1e-9 && d < 0.0) || (qj >= upper[j] - 1e-9 && d > 0.0))) {
           free[6 + j] = 0.0;
           blocked = true;
         }
@@ -85,9 +93,7 @@ StancePostureResult descend(const Model& model,
     const double scale = std::min(1.0, 0.2 / std::max(1e-12, delta.cwiseAbs().maxCoeff()));
     last_step = scale * delta.cwiseAbs().maxCoeff();
     integrate(model, result.q, scale * delta, 1.0, result.q);
-    for (int j = 0; j < nj; ++j)
-      result.q[7 + j] = std::clamp(result.q[7 + j], model.lowerPositionLimits()[j],
-                                   model.upperPositionLimits()[j]);
+    for (int j = 0; j < nj; ++j) result.q[7 + j] = std::clamp(result.q[7 + j], lower[j], upper[j]);
   }
   return result;
 }
@@ -104,13 +110,13 @@ StancePostureResult solveStancePosture(const Model& model,
   // Joint limits make local minima: restart from seeded perturbations of the reference posture
   // and keep the best.
   std::mt19937 rng(settings.seed);
-  std::uniform_real_distribution<double> perturb(-settings.restart_spread, settings.restart_spread);
   StancePostureResult best = descend(model, q_reference, q_reference, targets, settings, com_xy);
   for (int r = 0; r < settings.restarts && !best.converged; ++r) {
     Eigen::VectorXd start = q_reference;
     for (int j = 0; j < model.jointCount(); ++j)
-      start[7 + j] = std::clamp(start[7 + j] + perturb(rng), model.lowerPositionLimits()[j],
-                                model.upperPositionLimits()[j]);
+      start[7 + j] = std::clamp(
+          start[7 + j] + uniformReal(rng, -settings.restart_spread, settings.restart_spread),
+          model.lowerPositionLimits()[j], model.upperPositionLimits()[j]);
     StancePostureResult trial = descend(model, q_reference, start, targets, settings, com_xy);
     if (trial.max_error < best.max_error) best = std::move(trial);
   }

@@ -17,7 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mcid_campaign_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("mcid_campaign_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   return dir.string();
 }
@@ -39,23 +40,29 @@ std::string readFile(const std::string& path) {
 
 /// A campaign file of one study of `seeds` seeds of the shipped stand (nothing is simulated).
 std::string standCampaign(int seeds, const std::string& extra = "") {
-  return writeTempFile("c.yaml", "name: fake\nscenario: " + sourceRoot() +
-                                     "/config/scenarios/stand.yaml\nseeds: " +
-                                     std::to_string(seeds) + "\n" + extra);
+  return writeTempFile(
+      "c.yaml", "name: fake\nscenario: " + sourceRoot() +
+                    "/config/scenarios/stand.yaml\nseeds: " + std::to_string(seeds) + "\n" + extra);
 }
 
 void fakeSummary(const std::string& dir, bool fell, bool success) {
   fs::create_directories(dir);
-  std::ofstream(dir + "/summary.json")
-      << nlohmann::json{{"scenario", "stand"}, {"success", success}, {"fell", fell},
-                        {"fall_time", fell ? nlohmann::json(2.5) : nlohmann::json(nullptr)},
-                        {"fall_reason", fell ? "base height 0.5 m below 0.6 m" : ""},
-                        {"criteria_met", !fell && success}, {"criteria_failure", success ? "" : "base drifted"},
-                        {"metrics", {{"final_com_error_xy", 0.01}}}}
-             .dump();
+  std::ofstream(dir + "/summary.json") << nlohmann::json{
+      {"scenario", "stand"},
+      {"success", success},
+      {"fell", fell},
+      {"fall_time", fell ? nlohmann::json(2.5) : nlohmann::json(nullptr)},
+      {"fall_reason", fell ? "base height 0.5 m below 0.6 m" : ""},
+      {"criteria_met", !fell && success},
+      {"criteria_failure", success ? "" : "base drifted"},
+      {"metrics",
+       {{"final_com_error_xy", 0.01}}}}.dump();
 }
 
-std::string seedDir(const std::string& out, int seed, const std::string& study = "fake", int c = 0) {
+std::string seedDir(const std::string& out,
+                    int seed,
+                    const std::string& study = "fake",
+                    int c = 0) {
   char tail[64];
   std::snprintf(tail, sizeof tail, "/runs/%s/c%02d/s%04d", study.c_str(), c, seed);
   return out + tail;
@@ -105,8 +112,9 @@ TEST(CampaignCli, MergesSummariesIntoFallRatesWithWilsonIntervals) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;  // 1 fall in 200 meets the 1 % goal
   const std::string report = readFile(out + "/report.md");
   const auto [lo, hi] = wilson(1, 200);
-  EXPECT_NE(report.find("| baseline | 200 | 1 | 0.5 % | [" + pct(lo) + ", " + pct(hi) + "] | 1 | 0 |"),
-            std::string::npos)
+  EXPECT_NE(
+      report.find("| baseline | 200 | 1 | 0.5 % | [" + pct(lo) + ", " + pct(hi) + "] | 1 | 0 |"),
+      std::string::npos)
       << report;
   EXPECT_EQ(pct(lo) + " " + pct(hi), "0.1 % 2.8 %");
   EXPECT_NE(report.find("**met**"), std::string::npos);
@@ -148,8 +156,9 @@ TEST(CampaignCli, ResumesWhereItStopped) {
 }
 
 TEST(CampaignCli, EmitsAWellFormedSlurmArray) {
-  const std::string file = standCampaign(5, "pushes: {link: base_link, time: 1, duration: 0.1, "
-                                            "direction_deg: [0, 360], magnitude: [0, 50]}\n");
+  const std::string file = standCampaign(5,
+                                         "pushes: {link: base_link, time: 1, duration: 0.1, "
+                                         "direction_deg: [0, 360], magnitude: [0, 50]}\n");
   const std::string out = fresh("slurm");
   fakeSummary(seedDir(out, 2), false, true);  // finished runs are left out of the array
   const CliResult r = runMcid("campaign " + file + " --out " + out + " --emit-slurm");
@@ -172,8 +181,9 @@ TEST(CampaignCli, BadCampaignFilesNameTheKeyPath) {
       {"scenario: " + stand + "\nseeds: 0\n", "seeds: expected a count >= 1"},
       {"scenario: " + stand + "\nseeds: 2\ngrid: {plant.actuation_latency_ticks: []}\n",
        "grid.plant.actuation_latency_ticks: expected a non-empty list"},
-      {"scenario: " + stand + "\nseeds: 2\npushes: {link: base_link, time: [3, 1], duration: 0.1, "
-                              "direction_deg: 0, magnitude: 10}\n",
+      {"scenario: " + stand +
+           "\nseeds: 2\npushes: {link: base_link, time: [3, 1], duration: 0.1, "
+           "direction_deg: 0, magnitude: 10}\n",
        "pushes.time: expected [lo, hi] with lo <= hi"},
       {"scenario: " + stand + "\nseeds: 2\ngoal: {max_fall_rate: 2}\n",
        "goal.max_fall_rate: expected a fraction in [0, 1]"},
@@ -186,8 +196,9 @@ TEST(CampaignCli, BadCampaignFilesNameTheKeyPath) {
     EXPECT_NE(r.err.find(message), std::string::npos) << yaml << "\n" << r.err;
   }
   // Modes exclude each other.
-  const CliResult usage = runMcid("campaign " + writeTempFile("ok.yaml", "scenario: " + stand + "\nseeds: 1\n") +
-                                  " --merge --dry-run");
+  const CliResult usage =
+      runMcid("campaign " + writeTempFile("ok.yaml", "scenario: " + stand + "\nseeds: 1\n") +
+              " --merge --dry-run");
   EXPECT_EQ(usage.exit_code, 2);
 }
 
@@ -196,14 +207,19 @@ TEST(CampaignCli, ReproduceReportsMissingScenariosAndFinishedRows) {
   const std::string table = writeTempFile(
       "table.yaml",
       "rows:\n"
-      "  - {id: flat, section: '5.1 a', description: walk, scenario: " + sourceRoot() +
+      "  - {id: flat, section: '5.1 a', description: walk, scenario: " +
+          sourceRoot() +
           "/config/scenarios/flat_walk.yaml,\n"
-      "     paper: {success: true, outcome: walks}, quick: true, figures: {7: zmp_com.png}}\n"
-      "  - {id: ablation, section: '5.3.1 c', description: no anti-windup, scenario: " + sourceRoot() +
+          "     paper: {success: true, outcome: walks}, quick: true, figures: {7: zmp_com.png}}\n"
+          "  - {id: ablation, section: '5.3.1 c', description: no anti-windup, scenario: " +
+          sourceRoot() +
           "/config/scenarios/flat_walk.yaml,\n"
-      "     sets: [controller.params.anti_windup.enabled=false], paper: {success: false, outcome: unstable}, quick: true}\n"
-      "  - {id: scaffold, section: '5.1 b', description: scaffold, scenario: no_such_walk.yaml,\n"
-      "     pending: 'issue 12', paper: {success: true, outcome: walks through}, quick: true}\n");
+          "     sets: [controller.params.anti_windup.enabled=false], paper: {success: false, "
+          "outcome: unstable}, quick: true}\n"
+          "  - {id: scaffold, section: '5.1 b', description: scaffold, scenario: "
+          "no_such_walk.yaml,\n"
+          "     pending: 'issue 12', paper: {success: true, outcome: walks through}, quick: "
+          "true}\n");
   fakeSummary(out + "/runs/flat", false, true);      // finished rows are merged, not run
   fakeSummary(out + "/runs/ablation", false, true);  // the paper saw this one fail
   std::ofstream(out + "/runs/flat/zmp_com.png") << "png";
@@ -222,8 +238,9 @@ TEST(CampaignCli, ReproduceReportsMissingScenariosAndFinishedRows) {
   EXPECT_NE(md.find("(issue 12)"), std::string::npos);
   EXPECT_NE(md.find("| **no** |"), std::string::npos);
   // --readme replaces the marked block and keeps the rest.
-  const std::string readme = writeTempFile(
-      "README.md", "# x\nbefore\n<!-- mcid reproduce: begin -->\nOLD_TABLE\n<!-- mcid reproduce: end -->\nafter\n");
+  const std::string readme = writeTempFile("README.md",
+                                           "# x\nbefore\n<!-- mcid reproduce: begin "
+                                           "-->\nOLD_TABLE\n<!-- mcid reproduce: end -->\nafter\n");
   EXPECT_EQ(runMcid("reproduce --quick --table " + table + " --out " + out + " --readme " + readme)
                 .exit_code,
             1);

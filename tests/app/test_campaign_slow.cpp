@@ -1,11 +1,6 @@
 // `mcid campaign` and `mcid reproduce` for real (label slow): the smoke campaign through GNU
 // parallel, resumed, each run reproduced bit for bit by its own command; the same runs over ssh
 // on localhost (the test starts its own sshd); one task of the Slurm array; `reproduce --quick`.
-#include <pwd.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +9,10 @@
 #include "cli_runner.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <pwd.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace mcid::test {
 namespace {
@@ -94,8 +93,10 @@ class LocalSshd {
       reason_ = "/usr/sbin/sshd is not installed (Debian package openssh-server, scripts/setup.sh)";
       return;
     }
-    if (shell("ssh-keygen -q -t ed25519 -N '' -f " + dir + "/host_key && ssh-keygen -q -t ed25519 "
-              "-N '' -f " + dir + "/client_key && cp " + dir + "/client_key.pub " + dir +
+    if (shell("ssh-keygen -q -t ed25519 -N '' -f " + dir +
+              "/host_key && ssh-keygen -q -t ed25519 "
+              "-N '' -f " +
+              dir + "/client_key && cp " + dir + "/client_key.pub " + dir +
               "/authorized_keys && chmod 600 " + dir + "/authorized_keys") != 0) {
       reason_ = "ssh-keygen failed";
       return;
@@ -132,8 +133,8 @@ class LocalSshd {
     }
     login_ = "ssh -p " + std::to_string(port_) + " -i " + dir_ +
              "/client_key -o StrictHostKeyChecking=no -o UserKnownHostsFile=/dev/null "
-             "-o BatchMode=yes -o LogLevel=ERROR " + std::string(::getpwuid(::getuid())->pw_name) +
-             "@127.0.0.1";
+             "-o BatchMode=yes -o LogLevel=ERROR " +
+             std::string(::getpwuid(::getuid())->pw_name) + "@127.0.0.1";
     if (shell(login_ + " true") != 0) reason_ = "cannot log in to the test's own sshd";
   }
   ~LocalSshd() {
@@ -156,16 +157,17 @@ TEST(CampaignSlow, RunsSpreadOverSshWithAnSshLoginFile) {
   LocalSshd sshd(out);
   if (!sshd.reason().empty()) GTEST_SKIP() << "sshd cannot run here: " << sshd.reason();
   std::ofstream(out + "/machines") << "2/" << sshd.login() << "\n";
-  const std::string campaign = writeTempFile(
-      "ssh.yaml", "name: ssh\nscenario: " + sourceRoot() +
-                      "/config/scenarios/stand.yaml\nseeds: 3\nduration: 1.0\n");
-  const CliResult r = runMcid("campaign " + campaign + " --out " + out + "/c --sshloginfile " +
-                              out + "/machines");
+  const std::string campaign =
+      writeTempFile("ssh.yaml", "name: ssh\nscenario: " + sourceRoot() +
+                                    "/config/scenarios/stand.yaml\nseeds: 3\nduration: 1.0\n");
+  const CliResult r =
+      runMcid("campaign " + campaign + " --out " + out + "/c --sshloginfile " + out + "/machines");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err << readFile(out + "/c/parallel.log");
   // Every run went through ssh (the job log's Host column) and merged into the report.
   const std::string joblog = readFile(out + "/c/joblog.txt");
   int over_ssh = 0;
-  for (std::size_t p = joblog.find("ssh -p"); p != std::string::npos; p = joblog.find("ssh -p", p + 1))
+  for (std::size_t p = joblog.find("ssh -p"); p != std::string::npos;
+       p = joblog.find("ssh -p", p + 1))
     ++over_ssh;
   EXPECT_EQ(over_ssh, 3) << joblog;
   EXPECT_EQ(readJsonl(out + "/c/runs.jsonl").size(), 3u);
@@ -174,9 +176,9 @@ TEST(CampaignSlow, RunsSpreadOverSshWithAnSshLoginFile) {
 
 TEST(CampaignSlow, OneTaskOfTheSlurmArrayRunsItsRun) {
   const std::string out = fresh("slurm");
-  const std::string campaign = writeTempFile(
-      "slurm.yaml", "name: slurm\nscenario: " + sourceRoot() +
-                        "/config/scenarios/stand.yaml\nseeds: 3\nduration: 1.0\n");
+  const std::string campaign =
+      writeTempFile("slurm.yaml", "name: slurm\nscenario: " + sourceRoot() +
+                                      "/config/scenarios/stand.yaml\nseeds: 3\nduration: 1.0\n");
   ASSERT_EQ(runMcid("campaign " + campaign + " --out " + out + " --emit-slurm").exit_code, 0);
   ASSERT_EQ(shell("bash -n " + out + "/campaign.slurm"), 0);
   // The array body for task 2, as Slurm would run it.

@@ -4,9 +4,9 @@
 
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/com.hpp"
 #include "mcid/model/data.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/model/urdf_parser.hpp"

@@ -24,6 +24,9 @@ mcid_add_test(test_cmd_run SOURCES test_cmd_run.cpp LIBS nlohmann_json::nlohmann
 # list "cli;slow" splits into separate arguments and loses `slow`.
 mcid_add_test(test_cmd_run_slow SOURCES test_cmd_run_slow.cpp LIBS nlohmann_json::nlohmann_json mcid::bullet_sim
               LABELS slow)
+# Section 5.1 b, c: the uneven floor on one seed, the scaffold's arm-guardrail contacts (slow).
+mcid_add_test(test_collision_walks_slow SOURCES test_collision_walks_slow.cpp
+              LIBS nlohmann_json::nlohmann_json mcid::bullet_sim LABELS slow TIMEOUT 1800)
 mcid_add_test(test_log_file SOURCES test_log_file.cpp LIBS mcid::bullet_sim)
 mcid_add_test(test_unexpected_contacts SOURCES test_unexpected_contacts.cpp
               LIBS mcid::bullet_sim mcid::config)
@@ -35,3 +38,6 @@ mcid_add_test(test_jvrc1_scenarios SOURCES test_jvrc1_scenarios.cpp
               LIBS nlohmann_json::nlohmann_json mcid::bullet_sim LABELS cli)
 mcid_add_test(test_jvrc1_scenarios_slow SOURCES test_jvrc1_scenarios_slow.cpp
               LIBS nlohmann_json::nlohmann_json mcid::bullet_sim LABELS slow TIMEOUT 1800)
+# Section 5.2's multi-contact walk and its pushes (issue 11), `slow`.
+mcid_add_test(test_multi_contact_walk_slow SOURCES test_multi_contact_walk_slow.cpp
+              LIBS nlohmann_json::nlohmann_json mcid::bullet_sim mcid::config LABELS slow TIMEOUT 3600)

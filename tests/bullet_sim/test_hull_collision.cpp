@@ -13,7 +13,7 @@
 
 #include "mcid/bullet_sim/plant.hpp"
 #include "mcid/bullet_sim/world_builders.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
 namespace mcid::test {

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "mcid/bullet_sim/model_error.hpp"
+#include "mcid/core/errors.hpp"
 #include "mcid/model/com.hpp"
 #include "mcid/model/dynamics.hpp"
-#include "mcid/model/errors.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 
@@ -68,21 +68,25 @@ TEST(PlantRealism, EncodersReadWholeCountsAndDifferenceThemLikeAJointDriver) {
 }
 
 TEST(PlantRealism, AtRestTheEncoderVelocityIsExactlyZero) {
-  TalosRig rig([](Scenario& s, PlantOptions&) {
-    s.plant.fixed_base = true;
-    s.sensor_noise.encoder_resolution = 1e-5;
-    s.joint_velocity = {true, 100.0};
-  }, kNoGravity);
+  TalosRig rig(
+      [](Scenario& s, PlantOptions&) {
+        s.plant.fixed_base = true;
+        s.sensor_noise.encoder_resolution = 1e-5;
+        s.joint_velocity = {true, 100.0};
+      },
+      kNoGravity);
   for (int k = 0; k < 50; ++k) rig.plant->step();
   EXPECT_EQ(measure(rig).joint_velocity.cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(PlantRealism, ACommandActsAfterTheActuationLatency) {
   for (const int latency : {0, 1, 2}) {
-    TalosRig rig([&](Scenario& s, PlantOptions&) {
-      s.plant.fixed_base = true;
-      s.plant.actuation_latency_ticks = latency;
-    }, kNoGravity);
+    TalosRig rig(
+        [&](Scenario& s, PlantOptions&) {
+          s.plant.fixed_base = true;
+          s.plant.actuation_latency_ticks = latency;
+        },
+        kNoGravity);
     ASSERT_EQ(plantOptionsFor(rig.scenario).actuation_latency_steps, latency);
     const int nj = rig.model.jointCount();
     // Command k is 0.1 k N·m on every joint (within every effort limit); the first also stands
@@ -110,11 +114,13 @@ TEST(PlantRealism, LatencyIsCountedInControlTicks) {
 }
 
 TEST(PlantRealism, EachForceSensorHasItsOwnNoise) {
-  TalosRig rig([](Scenario& s, PlantOptions&) {
-    s.plant.fixed_base = true;
-    s.sensor_noise.force_torque = {2.0, 0.0, 0.0, 0.0};
-    s.sensor_noise.force_torque_overrides = {{"left_wrist_ft", {0.2, 0.0, 0.0, 0.5}}};
-  }, kNoGravity);
+  TalosRig rig(
+      [](Scenario& s, PlantOptions&) {
+        s.plant.fixed_base = true;
+        s.sensor_noise.force_torque = {2.0, 0.0, 0.0, 0.0};
+        s.sensor_noise.force_torque_overrides = {{"left_wrist_ft", {0.2, 0.0, 0.0, 0.5}}};
+      },
+      kNoGravity);
   const int ankle = 0, wrist = 2;  // talos.yaml order: ankles, then wrists
   ASSERT_EQ(rig.scenario.robot.force_sensors[wrist].name, "left_wrist_ft");
   double ankle2 = 0.0, wrist2 = 0.0;
@@ -157,8 +163,8 @@ TEST(PlantRealism, ModelErrorIsSeededBoundedAndLeavesTheKinematicsAlone) {
   forwardKinematics(nominal, dn, q);
   forwardKinematics(a, dp, q);
   const FrameIndex sole = nominal.frameIndex("left_sole_link");
-  EXPECT_TRUE(nearAbs(framePose(nominal, dn, sole).translation, framePose(a, dp, sole).translation,
-                      1e-15));
+  EXPECT_TRUE(
+      nearAbs(framePose(nominal, dn, sole).translation, framePose(a, dp, sole).translation, 1e-15));
   computeMassMatrix(nominal, dn);
   computeMassMatrix(a, dp);
   EXPECT_GT((dn.M - dp.M).norm(), 1e-3);

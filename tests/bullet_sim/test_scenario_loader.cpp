@@ -9,7 +9,7 @@
 #include "mcid/config/paths.hpp"
 #include "mcid/config/plant_config_loader.hpp"
 #include "mcid/config/scenario_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::test {
 namespace {
@@ -68,11 +68,13 @@ TEST(ScenarioLoader, ScenariosSenseRealisticallyUnlessTheySayIdeal) {
   EXPECT_EQ(o.plant.actuation_latency_ticks, 2);
   EXPECT_DOUBLE_EQ(o.plant.model_error.mass, 0.1);
   EXPECT_DOUBLE_EQ(o.plant.friction.static_torque, 5.0);  // the rest of the robot's plant stays
-  EXPECT_NE(errorOf(minimal(), {"sensors.imu.gyro_sdt=1"}).find("sensors.imu.gyro_sdt: no such key"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(minimal(), {"sensors.imu.gyro_sdt=1"}).find("sensors.imu.gyro_sdt: no such key"),
+      std::string::npos);
 
   // `sensors: ideal`: exact encoders, simulator velocities, no noise, no bias.
-  const Scenario ideal = config::loadScenario(writeTempFile("ideal.yaml", minimal() + "sensors: ideal\n"));
+  const Scenario ideal =
+      config::loadScenario(writeTempFile("ideal.yaml", minimal() + "sensors: ideal\n"));
   EXPECT_TRUE(ideal.ideal_sensors);
   EXPECT_FALSE(ideal.joint_velocity.from_encoders);
   EXPECT_EQ(ideal.sensor_noise.encoder_resolution, 0.0);
@@ -81,8 +83,9 @@ TEST(ScenarioLoader, ScenariosSenseRealisticallyUnlessTheySayIdeal) {
   EXPECT_EQ(ideal.plant.actuation_latency_ticks, 1);  // latency and model error are the plant's
 
   // A scenario's partial section merges over the robot's.
-  const Scenario partial = config::loadScenario(writeTempFile(
-      "partial.yaml", minimal() + "sensors: {imu: {gyro_std: 0}}\nplant: {model_error: {com: 0}}\n"));
+  const Scenario partial = config::loadScenario(
+      writeTempFile("partial.yaml",
+                    minimal() + "sensors: {imu: {gyro_std: 0}}\nplant: {model_error: {com: 0}}\n"));
   EXPECT_EQ(partial.sensor_noise.gyro_std, 0.0);
   EXPECT_GT(partial.sensor_noise.accelerometer_std, 0.0);
   EXPECT_EQ(partial.plant.model_error.com, 0.0);
@@ -148,7 +151,8 @@ TEST(ScenarioLoader, BadFilesNameTheKeyPath) {
       {base + "world: {type: scaffold, scaffold: {widht: 1}}\n",
        "world.scaffold.widht: unknown key"},
       {base + "world: no_such_world.yaml\n", "world: world file not found"},
-      {base + "world: {obstacle_friction: -1}\n", "world.obstacle_friction: expected a number >= 0"},
+      {base + "world: {obstacle_friction: -1}\n",
+       "world.obstacle_friction: expected a number >= 0"},
       {base + "world: {type: uneven, uneven: {entrance: maybe}}\n", "world.uneven.entrance"},
       {base + "criteria: {min_metrics: [1]}\n",
        "criteria.min_metrics: expected a map metric name -> smallest required value"},

@@ -8,7 +8,7 @@
 #include "talos_rig.hpp"
 #include <gtest/gtest.h>
 
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::test {
 namespace {
@@ -50,7 +50,8 @@ TEST(UnexpectedContacts, AStandOnTheFloorHasNone) {
 }
 
 TEST(UnexpectedContacts, AnArmPressedOnAWallIsReportedWithItsObstacle) {
-  TalosRig rig([](Scenario& s, PlantOptions&) { s.world.extra_boxes.push_back(wallAtTheLeftArm(0.003)); });
+  TalosRig rig(
+      [](Scenario& s, PlantOptions&) { s.world.extra_boxes.push_back(wallAtTheLeftArm(0.003)); });
   ClosedLoop& loop = rig.holdLoop(0.5);
   while (loop.tick()) {
   }

@@ -20,8 +20,8 @@ namespace {
 constexpr double kGravity = 9.81;
 
 struct StandingStill {
-  Model model = buildModelFromUrdf(std::string(MCID_SOURCE_ROOT) +
-                                   "/data/robots/talos/talos_wbc.urdf");
+  Model model =
+      buildModelFromUrdf(std::string(MCID_SOURCE_ROOT) + "/data/robots/talos/talos_wbc.urdf");
   FrameIndex imu = model.frameIndex("base_link");
   std::vector<EstimatorContact> contacts;
   Eigen::Matrix3d R_WB_true;  ///< the base's true orientation, set by the planned sole's

@@ -65,7 +65,8 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
   // Issue 14.3: the full-rate log of the 18 s walk (HDF5, float32 signals) stays within 25 MB.
   EXPECT_LE(std::filesystem::file_size(run.dir + "/log.h5"), 25'000'000u);
-  RecordProperty("log_bytes", ::testing::PrintToString(std::filesystem::file_size(run.dir + "/log.h5")));
+  RecordProperty("log_bytes",
+                 ::testing::PrintToString(std::filesystem::file_size(run.dir + "/log.h5")));
 
   // Contacts enter and leave the QP without steps: around every registration and release, the
   // contact's reference normal force and every joint torque change little from tick to tick —
@@ -89,7 +90,8 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   for (std::size_t k = 1; k < log.rows(); ++k) {
     if (near_transition[k]) continue;
     double largest = 0.0;
-    for (const auto* tau : torques) largest = std::max(largest, std::abs((*tau)[k] - (*tau)[k - 1]));
+    for (const auto* tau : torques)
+      largest = std::max(largest, std::abs((*tau)[k] - (*tau)[k - 1]));
     background.push_back(largest);
   }
   std::nth_element(background.begin(), background.begin() + background.size() * 99 / 100,

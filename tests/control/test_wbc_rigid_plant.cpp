@@ -10,7 +10,7 @@
 #include "wbc_fixture.hpp"
 #include <gtest/gtest.h>
 
-#include "mcid/bullet_sim/rigid_contact_plant.hpp"
+#include "mcid/testing/rigid_contact_plant.hpp"
 
 namespace mcid::test {
 namespace {
@@ -136,7 +136,7 @@ TEST_F(WbcRigidPlant, BothSolversFailingGivesTheSafeCommand) {
   // damper demands a separation acceleration no joint can give within its acceleration bounds
   // (the base cancels out of a distance between two links). Both the active-set method and Ipopt,
   // its fallback, fail, and the chain reports it.
-  ControllerParams params;
+  ControllerParams params = StandingSetup::defaultParams();
   params.qp.solver = "auto";
   params.self_collision.pairs = {{"arm_left_7_link", "leg_left_3_link"}};
   params.self_collision.influence_distance = 20.0;

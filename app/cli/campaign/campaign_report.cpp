@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mcid/config/paths.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::cli {
 
@@ -214,7 +214,7 @@ CampaignOutcome writeCampaignReport(const config::Campaign& campaign,
   if (!curves.empty()) {
     namespace fs = std::filesystem;
     const fs::path root(config::dataRoot());
-    fs::path script = root / "app" / "plots" / "plot_campaign.py";  // source tree
+    fs::path script = root / "app" / "plots" / "plot_campaign.py";          // source tree
     if (!fs::exists(script)) script = root / "plots" / "plot_campaign.py";  // installed
     std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out_dir + "'";
     for (const auto& c : curves) cmd += " '" + c + "'";

@@ -20,7 +20,9 @@ std::pair<double, double> wilsonInterval(int k, int n, double z = 1.959963984540
 struct ConditionOutcome {
   std::string study, condition;
   int runs = 0, with_summary = 0, falls = 0, missed = 0;
-  double fallRate() const { return with_summary > 0 ? static_cast<double>(falls) / with_summary : 0.0; }
+  double fallRate() const {
+    return with_summary > 0 ? static_cast<double>(falls) / with_summary : 0.0;
+  }
 };
 
 struct CampaignOutcome {

@@ -1,20 +1,20 @@
 #include "parallel_runner.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
-#include "mcid/model/errors.hpp"
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "mcid/core/errors.hpp"
 
 extern char** environ;
 
@@ -81,9 +81,10 @@ int runWithGnuParallel(const std::vector<std::string>& commands,
   const std::string jobs = work_dir + "/jobs.txt", joblog = work_dir + "/joblog.txt";
   writeJobs(commands, jobs);
   std::filesystem::remove(joblog);
-  std::vector<std::string> argv_text = {"parallel", "--will-cite", "--halt", "never", "--jobs",
-                                        std::to_string(std::max(1, options.jobs)), "--joblog",
-                                        joblog};
+  std::vector<std::string> argv_text = {"parallel", "--will-cite",
+                                        "--halt",   "never",
+                                        "--jobs",   std::to_string(std::max(1, options.jobs)),
+                                        "--joblog", joblog};
   if (!options.sshloginfile.empty()) {
     if (!std::filesystem::exists(options.sshloginfile))
       throw InputError("--sshloginfile " + options.sshloginfile + ": no such file");
@@ -166,7 +167,8 @@ std::string writeSlurmArray(const std::vector<std::string>& commands,
       << "set -euo pipefail\n"
       << "jobs='" << jobs << "'\n"
       << "line=$(sed -n \"${SLURM_ARRAY_TASK_ID:?not run as a Slurm array task}p\" \"$jobs\")\n"
-      << "if [ -z \"$line\" ]; then echo \"no line ${SLURM_ARRAY_TASK_ID} in $jobs\" >&2; exit 2; fi\n"
+      << "if [ -z \"$line\" ]; then echo \"no line ${SLURM_ARRAY_TASK_ID} in $jobs\" >&2; exit 2; "
+         "fi\n"
       << "# Exit status 1 is a run that fell or missed its criteria: a result, not a failure.\n"
       << "status=0\n"
       << "bash -c \"$line\" || status=$?\n"

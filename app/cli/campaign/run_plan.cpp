@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mcid/core/random.hpp"
+
 namespace mcid::cli {
 
 namespace {
@@ -21,12 +23,10 @@ std::uint64_t stableHash(const std::string& text) {
   return h;
 }
 
-/// Uniform in [lo, hi] from 53 random bits (std::uniform_real_distribution is not specified
-/// bit for bit, this is).
+/// Uniform in [lo, hi) (mcid/core/random.hpp: the same numbers with every standard library).
 double draw(std::mt19937_64& rng, const config::DrawRange& r) {
   if (r.fixed()) return r.lo;
-  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
-  return r.lo + u * (r.hi - r.lo);
+  return uniformReal(rng, r.lo, r.hi);
 }
 
 std::string formatNumber(double v) {
@@ -71,7 +71,8 @@ std::vector<RunSpec> expandCampaign(const config::Campaign& campaign, const std:
       for (const std::uint64_t seed : study.seeds) {
         RunSpec r;
         char tail[48];
-        std::snprintf(tail, sizeof tail, "c%02zu/s%04llu", c, static_cast<unsigned long long>(seed));
+        std::snprintf(tail, sizeof tail, "c%02zu/s%04llu", c,
+                      static_cast<unsigned long long>(seed));
         r.id = study.name + "/" + tail;
         r.study = study.name;
         r.condition = static_cast<int>(c);
@@ -84,8 +85,8 @@ std::vector<RunSpec> expandCampaign(const config::Campaign& campaign, const std:
           const config::PushSpec& p = study.pushes[k];
           std::seed_seq seq{static_cast<std::uint32_t>(stableHash(study.name)),
                             static_cast<std::uint32_t>(stableHash(study.name) >> 32),
-                            static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                            static_cast<std::uint32_t>(k)};
+                            static_cast<std::uint32_t>(seed),
+                            static_cast<std::uint32_t>(seed >> 32), static_cast<std::uint32_t>(k)};
           std::mt19937_64 rng(seq);
           DrawnPush d;
           d.link = p.links[static_cast<std::size_t>(rng() % p.links.size())];

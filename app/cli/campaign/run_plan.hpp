@@ -13,20 +13,20 @@ namespace mcid::cli {
 /// A push as drawn for one run.
 struct DrawnPush {
   std::string link;
-  double start = 0.0, duration = 0.0;  ///< s
-  double direction_deg = 0.0;          ///< 0 = +x, 90 = +y
-  double magnitude = 0.0;              ///< N
+  double start = 0.0, duration = 0.0;                      ///< s
+  double direction_deg = 0.0;                              ///< 0 = +x, 90 = +y
+  double magnitude = 0.0;                                  ///< N
   double impulse() const { return magnitude * duration; }  ///< N·s
   /// "LINK,T0,DT,FX,FY,FZ" for `mcid run --push`.
   std::string argument() const;
 };
 
 struct RunSpec {
-  std::string id;         ///< "<study>/c<condition>/s<seed>", also its directory under runs/
+  std::string id;  ///< "<study>/c<condition>/s<seed>", also its directory under runs/
   std::string study;
-  int condition = 0;      ///< index into the study's crossed grid
+  int condition = 0;            ///< index into the study's crossed grid
   std::string condition_label;  ///< "latency=1 noise=2", or "baseline" without a grid
-  std::string scenario;   ///< absolute
+  std::string scenario;         ///< absolute
   std::uint64_t seed = 0;
   std::optional<double> duration;
   std::vector<std::string> sets;  ///< --set assignments

@@ -61,10 +61,11 @@ void readStudy(const YamlNode& n, CampaignStudy& s) {
   n.allowOnly({"name", "scenario", "seeds", "duration", "grid", "pushes", "noise", "latency",
                "model_error", "recovery_curve", "goal"});
   s.scenario = resolveRelativeTo(n["scenario"].asString(), n.file());
-  if (!std::filesystem::exists(s.scenario)) n["scenario"].fail("scenario file not found: " + s.scenario);
+  if (!std::filesystem::exists(s.scenario))
+    n["scenario"].fail("scenario file not found: " + s.scenario);
   if (s.name.empty())
-    s.name = n.has("name") ? n["name"].asString()
-                           : std::filesystem::path(s.scenario).stem().string();
+    s.name =
+        n.has("name") ? n["name"].asString() : std::filesystem::path(s.scenario).stem().string();
   for (const char c : s.name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
       n["name"].fail("expected letters, digits, '_' or '-' (it names a directory)");
@@ -90,7 +91,8 @@ void readStudy(const YamlNode& n, CampaignStudy& s) {
     if (!grid.isMap()) grid.fail("expected a map dotted.key -> list of values");
     for (const auto& key : grid.keys()) {
       GridAxis axis{key, {}};
-      for (const auto& v : readValues(grid[key])) axis.values.push_back({key + "=" + v, {key + "=" + v}});
+      for (const auto& v : readValues(grid[key]))
+        axis.values.push_back({key + "=" + v, {key + "=" + v}});
       s.grid.push_back(axis);
     }
   }

@@ -6,7 +6,7 @@
 #include "yaml_node.hpp"
 
 #include "mcid/config/paths.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::config {
 
@@ -45,8 +45,10 @@ void readFrameTask(const YamlNode& n, FrameTaskParams& p, bool allow_frame = fal
 }
 
 void readContactLink(const YamlNode& n, ContactLinkParams& p) {
-  n.allowOnly({"pose", "admittance", "local_cop"});
+  n.allowOnly({"pose", "contact_weight", "admittance", "local_cop"});
   if (n.has("pose")) readFrameTask(n["pose"], p.pose);
+  p.contact_weight = n.getDouble("contact_weight", p.contact_weight);
+  if (p.contact_weight < 0.0) n["contact_weight"].fail("contact_weight must be >= 0");
   if (n.has("admittance")) {
     const YamlNode a = n["admittance"];
     a.allowOnly({"null_space", "force", "moment", "weight", "mask", "derivative_cutoff_hz"});
@@ -217,10 +219,16 @@ ControllerParams readControllerParams(const YamlNode& root) {
   if (root.has("dcm")) readDcm(root["dcm"], p.dcm);
   if (root.has("estimator")) {
     const YamlNode e = root["estimator"];
-    e.allowOnly({"alpha1", "alpha2", "gamma", "accelerometer_calibration_time"});
+    e.allowOnly({"alpha1", "alpha2", "gamma", "anchor", "accelerometer_calibration_time"});
     p.estimator.tilt.alpha1 = e.getDouble("alpha1", p.estimator.tilt.alpha1);
     p.estimator.tilt.alpha2 = e.getDouble("alpha2", p.estimator.tilt.alpha2);
     p.estimator.tilt.gamma = e.getDouble("gamma", p.estimator.tilt.gamma);
+    const bool touchdown = p.estimator.anchor == ContactAnchor::kTouchdown;
+    const std::string anchor = e.getString("anchor", touchdown ? "touchdown" : "planned");
+    if (anchor != "planned" && anchor != "touchdown")
+      e["anchor"].fail("expected 'planned' or 'touchdown', got '" + anchor + "'");
+    p.estimator.anchor =
+        anchor == "touchdown" ? ContactAnchor::kTouchdown : ContactAnchor::kPlanned;
     p.estimator.accelerometer_calibration_time =
         e.getDouble("accelerometer_calibration_time", p.estimator.accelerometer_calibration_time);
     if (!(p.estimator.accelerometer_calibration_time >= 0.0))
@@ -241,7 +249,7 @@ ControllerParams readControllerParams(const YamlNode& root) {
   if (root.has("qp")) {
     const YamlNode q = root["qp"];
     q.allowOnly({"solver", "regularization", "release_regularization", "max_iterations",
-                 "time_limit_us", "time_limit_fraction"});
+                 "time_limit_us", "time_limit_fraction", "secondary_min_us", "ipopt_tolerance"});
     p.qp.solver = q.getString("solver", p.qp.solver);
     if (p.qp.solver != "auto" && p.qp.solver != "active-set" && p.qp.solver != "ipopt")
       q["solver"].fail("expected auto, active-set or ipopt, got '" + p.qp.solver + "'");
@@ -255,6 +263,13 @@ ControllerParams readControllerParams(const YamlNode& root) {
     p.qp_time_limit_fraction = q.getDouble("time_limit_fraction", p.qp_time_limit_fraction);
     if (!(p.qp_time_limit_fraction >= 0.0))
       q["time_limit_fraction"].fail("time_limit_fraction must be >= 0 (0: no budget)");
+    p.qp.settings.secondary_min_us =
+        q.getDouble("secondary_min_us", p.qp.settings.secondary_min_us);
+    if (!(p.qp.settings.secondary_min_us >= 0.0))
+      q["secondary_min_us"].fail("secondary_min_us must be >= 0");
+    p.qp.settings.ipopt_tolerance = q.getDouble("ipopt_tolerance", p.qp.settings.ipopt_tolerance);
+    if (!(p.qp.settings.ipopt_tolerance > 0.0))
+      q["ipopt_tolerance"].fail("ipopt_tolerance must be > 0");
   }
   if (root.has("transitions")) {
     const YamlNode t = root["transitions"];

@@ -12,7 +12,7 @@
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
-#include "mcid/model/errors.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid::config {
 
@@ -63,11 +63,14 @@ void readUneven(const YamlNode& n, UnevenParams& p) {
 }
 
 void readGuardrail(const YamlNode& n, GuardrailParams& p) {
-  n.allowOnly({"contact_x", "contact_y", "contact_z", "y_min", "y_max", "plate_width",
+  n.allowOnly({"contact_x", "contact_y", "contact_z", "slope_deg", "y_min", "y_max", "plate_width",
                "plate_thickness", "rail_thickness", "post_spacing", "plate_friction"});
   p.contact_x = n.getDouble("contact_x", p.contact_x);
   p.contact_y = n.getDouble("contact_y", p.contact_y);
   p.contact_z = positive(n, "contact_z", p.contact_z);
+  p.slope_deg = n.getDouble("slope_deg", p.slope_deg);
+  if (!(p.slope_deg >= 0.0 && p.slope_deg < 90.0))
+    n["slope_deg"].fail("expected a slope in [0, 90) degrees");
   p.y_min = n.getDouble("y_min", p.y_min);
   p.y_max = n.getDouble("y_max", p.y_max);
   if (p.y_max <= p.y_min) n.fail("expected y_max > y_min");
@@ -92,8 +95,8 @@ StaticBox readBox(const YamlNode& n, double default_friction) {
 }
 
 void readWorldMap(const YamlNode& n, WorldConfig& w) {
-  n.allowOnly({"type", "floor_friction", "obstacle_friction", "scaffold", "uneven", "guardrail",
-               "boxes"});
+  n.allowOnly(
+      {"type", "floor_friction", "obstacle_friction", "scaffold", "uneven", "guardrail", "boxes"});
   const std::string type = n.getString("type", "flat");
   if (type == "flat")
     w.kind = WorldKind::Flat;
@@ -208,7 +211,7 @@ void readWbcController(const YamlNode& n,
     c.plan_first_phase = n.getInt("plan_first_phase", 0);
     if (c.plan_first_phase < 0) n["plan_first_phase"].fail("expected an integer >= 0");
   }
-  c.support_surfaces = {"left_sole", "right_sole"};
+  c.support_surfaces = robot.footSurfaces();
   if (n.has("support_surfaces"))
     c.support_surfaces = readSurfaceNames(n["support_surfaces"], robot);
   if (n.has("ratios")) {
@@ -265,7 +268,8 @@ ControllerConfig readController(const YamlNode& n,
 // --- the rest ------------------------------------------------------------------------------------
 
 void readInitialState(const YamlNode& n, const RobotConfig& robot, InitialState& s) {
-  n.allowOnly({"base_height", "base_xy", "yaw_deg", "posture", "surface_poses", "com_xy"});
+  n.allowOnly(
+      {"base_height", "base_xy", "yaw_deg", "posture", "surface_poses", "com_xy", "limit_margin"});
   if (n.has("base_height")) s.base_height = positive(n, "base_height", 1.0);
   if (n.has("base_xy")) s.base_xy = n["base_xy"].asVector(2);
   s.yaw = n.getDouble("yaw_deg", 0.0) * kDegree;
@@ -290,6 +294,13 @@ void readInitialState(const YamlNode& n, const RobotConfig& robot, InitialState&
       n["com_xy"].fail("com_xy needs surface_poses (it is an IK target)");
     s.com_xy = n["com_xy"].asVector(2);
   }
+  if (n.has("limit_margin")) {
+    if (s.surface_poses.empty())
+      n["limit_margin"].fail("limit_margin needs surface_poses (it shapes the stance IK)");
+    s.limit_margin = n.getDouble("limit_margin", 0.0);
+    if (!(s.limit_margin >= 0.0 && s.limit_margin < 1.0))
+      n["limit_margin"].fail("expected a margin in [0, 1) rad");
+  }
 }
 
 Disturbance readDisturbance(const YamlNode& n) {
@@ -313,7 +324,8 @@ void mergeRobotSection(YamlNode& root, const YamlNode& robot_root, const char* k
   if (!robot_root.has(key) || (scenario_has && root[key].isScalar())) return;
   check(robot_root[key]);
   const YamlNode merged =
-      scenario_has ? mergeOver(robot_root[key], root[key]) : mergeOver(robot_root[key], YamlNode(YAML::Node(), root.file(), key));
+      scenario_has ? mergeOver(robot_root[key], root[key])
+                   : mergeOver(robot_root[key], YamlNode(YAML::Node(), root.file(), key));
   root.raw()[key] = merged.raw();
 }
 

@@ -14,11 +14,13 @@ void readForceTorque(const YamlNode& n, ForceTorqueNoise& f) {
 }
 
 void readEncoders(const YamlNode& n, SensorNoiseConfig& noise, JointVelocitySensing& velocity) {
-  n.allowOnly({"resolution", "position_std", "velocity_std", "velocity_from", "velocity_cutoff_hz"});
+  n.allowOnly(
+      {"resolution", "position_std", "velocity_std", "velocity_from", "velocity_cutoff_hz"});
   noise.encoder_resolution = nonNegative(n, "resolution", noise.encoder_resolution);
   noise.joint_position_std = nonNegative(n, "position_std", noise.joint_position_std);
   noise.joint_velocity_std = nonNegative(n, "velocity_std", noise.joint_velocity_std);
-  const std::string from = n.getString("velocity_from", velocity.from_encoders ? "encoders" : "simulator");
+  const std::string from =
+      n.getString("velocity_from", velocity.from_encoders ? "encoders" : "simulator");
   if (from == "encoders")
     velocity.from_encoders = true;
   else if (from == "simulator")
@@ -29,8 +31,8 @@ void readEncoders(const YamlNode& n, SensorNoiseConfig& noise, JointVelocitySens
 }
 
 void readImu(const YamlNode& n, SensorNoiseConfig& c) {
-  n.allowOnly({"gyro_std", "gyro_bias", "accelerometer_std", "accelerometer_bias",
-               "orientation_std"});
+  n.allowOnly(
+      {"gyro_std", "gyro_bias", "accelerometer_std", "accelerometer_bias", "orientation_std"});
   c.gyro_std = nonNegative(n, "gyro_std", c.gyro_std);
   c.gyro_bias = nonNegative(n, "gyro_bias", c.gyro_bias);
   c.accelerometer_std = nonNegative(n, "accelerometer_std", c.accelerometer_std);
@@ -44,16 +46,19 @@ void readSensors(const YamlNode& n, const RobotConfig& robot, Scenario& s) {
   if (n.isNull()) return;
   if (n.isScalar()) {
     if (n.asString() != "ideal")
-      n.fail("expected 'ideal' or a map (ft_weight_compensation, noise_scale, encoders, "
-             "force_torque, imu), got '" + n.asString() + "'");
+      n.fail(
+          "expected 'ideal' or a map (ft_weight_compensation, noise_scale, encoders, "
+          "force_torque, imu), got '" +
+          n.asString() + "'");
     s.sensor_noise = {};
     s.joint_velocity = {};
     s.ideal_sensors = true;
     return;
   }
   if (n.has("noise"))
-    n["noise"].fail("replaced by sensors.encoders, sensors.force_torque and sensors.imu "
-                    "(docs/bullet_sim.md, Sensors)");
+    n["noise"].fail(
+        "replaced by sensors.encoders, sensors.force_torque and sensors.imu "
+        "(docs/bullet_sim.md, Sensors)");
   n.allowOnly({"ft_weight_compensation", "noise_scale", "encoders", "force_torque", "imu"});
   s.ideal_sensors = false;
   s.ft_weight_compensation = n.getBool("ft_weight_compensation", s.ft_weight_compensation);

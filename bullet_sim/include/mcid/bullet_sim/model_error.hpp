@@ -10,7 +10,7 @@
 namespace mcid {
 
 struct ModelErrorConfig {
-  double mass = 0.0;     ///< relative: each body's mass × (1 + u), u uniform in [-mass, mass]
+  double mass = 0.0;  ///< relative: each body's mass × (1 + u), u uniform in [-mass, mass]
   /// Each CoM coordinate moves by u × the body's radius of gyration √(tr I_c / 2m), u uniform in
   /// [-com, com] (a fraction of the body's size rather than of its CoM offset, which is often 0).
   double com = 0.0;

@@ -25,6 +25,15 @@ struct ContactLinkParams {
   FrameTaskParams pose;             ///< poseRF/poseLF, poseRH/poseLH
   AdmittanceTaskParams admittance;  ///< admiRF/…: null-space admittance
   LocalCopTaskParams local_cop;     ///< lcopRF/…
+  /// Weight of the pose task while the link is a support contact (its target: zero
+  /// acceleration at the placement); 0 or below pose.weight: pose.weight, as in the paper. Issue
+  /// 11.3: a contact weighing 1e4 against the CoM task's 1e10 lets the QP buy CoM acceleration
+  /// with contact accelerations the closed chain cannot realise.
+  double contact_weight = 0.0;
+  /// The weight the link's pose task is built with: max(pose.weight, contact_weight).
+  double poseTaskWeight() const {
+    return contact_weight > pose.weight ? contact_weight : pose.weight;
+  }
 };
 
 struct ContactTransitionParams {
@@ -48,7 +57,8 @@ struct ControllerParams {
   bool posture_from_start = true;
   FrameTaskParams base{{500.0, 100.0}, 4000.0, (Vector6d() << 0, 0, 1, 1, 1, 1).finished()};
   FrameTaskParams chest{{100.0, 100.0}, 1000.0, (Vector6d() << 0, 0, 0, 1, 1, 1).finished()};
-  std::string chest_frame = "torso_2_link";
+  /// The chest task's frame (the robot's torso link): robot-specific, set by the preset.
+  std::string chest_frame;
   /// The base and chest orientation targets: upright with the plan's yaw (false), or leaning as
   /// at start() (roll and pitch as measured then, the plan's yaw), e.g. for a start with the
   /// hands already on plates in front.

@@ -1,18 +1,26 @@
 #pragma once
 // Parameters of the floating-base estimation (floating_base_estimator.hpp, tilt_observer.hpp).
 
+#include "mcid/core/constants.hpp"
+
 namespace mcid {
 
 struct TiltObserverParams {
   double alpha1 = 10.0;  ///< 1/s: damping of the velocity error (2 ζ ω_n)
   double alpha2 = 25.0;  ///< 1/s²: stiffness of the velocity error (ω_n²)
   double gamma = 10.0;   ///< 1/s: rate at which x̂2 follows x̂2′ on the sphere
-  double gravity = 9.81;
+  double gravity = kDefaultGravity;
 };
+
+/// Where eq. 13 anchors a contact: the paper's planned position p_l^d, or (horizontally) the
+/// position the estimate gave the contact when it touched down (docs/control.md: a foot that
+/// lands off its plan, e.g. pushed by an arm hit, then no longer shifts the base estimate).
+enum class ContactAnchor { kPlanned, kTouchdown };
 
 struct FloatingBaseEstimatorParams {
   TiltObserverParams tilt;
   double min_ratio = 1e-3;  ///< a contact counts when its σ exceeds this
+  ContactAnchor anchor = ContactAnchor::kPlanned;
   /// s of standing still after reset() over which the IMU's biases are averaged; 0 = trust the
   /// IMU as it reads (the presets: see floating_base_estimator.hpp).
   double accelerometer_calibration_time = 0.0;

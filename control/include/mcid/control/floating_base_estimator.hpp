@@ -31,8 +31,8 @@ namespace mcid {
 /// Per contact, what the estimator needs from the plan: its ratio and desired anchor position.
 struct EstimatorContact {
   FrameIndex frame = 0;
-  Eigen::Vector3d ratio = Eigen::Vector3d::Zero();             ///< σ_l (per axis)
-  Eigen::Vector3d desired_position = Eigen::Vector3d::Zero();  ///< p_l^d, world
+  Eigen::Vector3d ratio = Eigen::Vector3d::Zero();                 ///< σ_l (per axis)
+  Eigen::Vector3d desired_position = Eigen::Vector3d::Zero();      ///< p_l^d, world
   Eigen::Matrix3d desired_rotation = Eigen::Matrix3d::Identity();  ///< R_l^d, world
 };
 

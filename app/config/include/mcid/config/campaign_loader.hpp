@@ -28,8 +28,8 @@ struct PushSpec {
 
 /// One value of a grid axis: the overrides it stands for and its label in the report.
 struct GridValue {
-  std::string label;                 ///< e.g. "latency=1"
-  std::vector<std::string> sets;     ///< "key.path=value" for `mcid run --set`
+  std::string label;              ///< e.g. "latency=1"
+  std::vector<std::string> sets;  ///< "key.path=value" for `mcid run --set`
 };
 
 /// An axis of the grid: its values are crossed with every other axis.
