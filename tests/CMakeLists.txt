@@ -37,8 +37,8 @@ endfunction()
 mcid_add_test(test_support SOURCES support/test_support.cpp)
 mcid_add_test(test_cli_basics SOURCES app/test_cli_basics.cpp LABELS cli)
 # mcid campaign / mcid reproduce: expansion, merge and reports (cli), real runs (slow).
-mcid_add_test(test_campaign_cli SOURCES app/test_campaign_cli.cpp LIBS nlohmann_json::nlohmann_json
-              LABELS cli)
+mcid_add_test(test_campaign_cli SOURCES app/test_campaign_cli.cpp
+              LIBS nlohmann_json::nlohmann_json mcid::config LABELS cli)
 mcid_add_test(test_campaign_slow SOURCES app/test_campaign_slow.cpp LIBS nlohmann_json::nlohmann_json
               LABELS slow TIMEOUT 1800)
 mcid_add_test(test_cli_bench SOURCES app/test_cli_bench.cpp LIBS nlohmann_json::nlohmann_json LABELS cli)

@@ -7,6 +7,7 @@ name: robustness
 studies:
   - name: flat_walk
     scenario: ../scenarios/flat_walk.yaml
+    sets: [controller.params.qp.time_limit_fraction=0]  # reproducible runs: docs/bullet_sim.md, "Determinism"
     seeds: 200
     noise: [1.0]
     latency: [1]
@@ -14,6 +15,7 @@ studies:
     goal: {max_fall_rate: 0.01}
   - name: quadruple_stance
     scenario: ../scenarios/stand_multi_contact.yaml
+    sets: [controller.params.qp.time_limit_fraction=0]  # reproducible runs: docs/bullet_sim.md, "Determinism"
     seeds: 200
     duration: 8.0
     noise: [1.0]

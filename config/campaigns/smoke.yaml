@@ -5,6 +5,7 @@ name: smoke
 studies:
   - name: stand
     scenario: ../scenarios/stand.yaml
+    sets: [controller.params.qp.time_limit_fraction=0]  # reproducible runs: docs/bullet_sim.md, "Determinism"
     seeds: 4
     duration: 2.0
     latency: [0, 2]
@@ -13,6 +14,7 @@ studies:
     goal: {max_fall_rate: 0.5}
   - name: quadruple_stance
     scenario: ../scenarios/stand_multi_contact.yaml
+    sets: [controller.params.qp.time_limit_fraction=0]  # reproducible runs: docs/bullet_sim.md, "Determinism"
     seeds: [3, 5]
     duration: 2.0
     grid: {controller.params.torque_law.lambda: [20]}

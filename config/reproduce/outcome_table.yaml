@@ -26,12 +26,12 @@ rows:
   # --- 5.2: multi-contact locomotion ----------------------------------------------------------
   - id: multi_contact
     section: "5.2"
-    description: sideways walk, both palms on the 45° plates (LF → LH → RH → RF × 3)
-    scenario: ../scenarios/multi_contact_walk.yaml
+    description: "sideways walk, palms on the guardrail's plates, level on TALOS (its wrists: docs/control.md, section 5.2), LF → LH → RH → RF × 3"
+    scenario: ../scenarios/multi_contact_walk_level.yaml
     paper: {success: true, outcome: "walks the three cycles (Figs. 11-13)"}
     figures: {13: zmp_com.png, 17: contact_forces.png, 19: ratios.png}
   # --- 5.3.1: anti-windup off, K = 0.2 and 2.0 diag(M) ----------------------------------------
-  - id: flat_no_antiwindup_l0.2
+  - id: flat_no_antiwindup_l0_2
     section: "5.3.1 b"
     description: flat floor, no anti-windup, λ = 0.2
     scenario: ../scenarios/flat_walk.yaml
@@ -45,7 +45,7 @@ rows:
     sets: [controller.params.anti_windup.enabled=false, controller.params.torque_law.lambda=2.0]
     paper: {success: false, outcome: "became unstable (estimation and friction errors wind up)"}
     quick: true
-  - id: scaffold_no_antiwindup_l0.2
+  - id: scaffold_no_antiwindup_l0_2
     section: "5.3.1 b"
     description: scaffold, no anti-windup, λ = 0.2
     scenario: ../scenarios/scaffold_walk.yaml
@@ -57,7 +57,7 @@ rows:
     scenario: ../scenarios/scaffold_walk.yaml
     sets: [controller.params.anti_windup.enabled=false, controller.params.torque_law.lambda=2.0]
     paper: {success: false, outcome: "became unstable"}
-  - id: uneven_no_antiwindup_l0.2
+  - id: uneven_no_antiwindup_l0_2
     section: "5.3.1 b"
     description: uneven floor and entrance, no anti-windup, λ = 0.2
     scenario: ../scenarios/entrance_walk.yaml
@@ -71,16 +71,16 @@ rows:
     sets: [controller.params.anti_windup.enabled=false, controller.params.torque_law.lambda=2.0]
     paper: {success: false, outcome: "the integral terms wind up to the torque limits, unstable (Figs. 14, 15)"}
     figures: {14: integral_term.png, 15: integral_term.png}
-  - id: multi_contact_no_antiwindup_l0.2
+  - id: multi_contact_no_antiwindup_l0_2
     section: "5.3.1 b"
     description: multi-contact walk, no anti-windup, λ = 0.2
-    scenario: ../scenarios/multi_contact_walk.yaml
+    scenario: ../scenarios/multi_contact_walk_level.yaml
     sets: [controller.params.anti_windup.enabled=false, controller.params.torque_law.lambda=0.2]
     paper: {success: false, outcome: "became unstable"}
   - id: multi_contact_no_antiwindup_l2
     section: "5.3.1 c"
     description: multi-contact walk, no anti-windup, λ = 2
-    scenario: ../scenarios/multi_contact_walk.yaml
+    scenario: ../scenarios/multi_contact_walk_level.yaml
     sets: [controller.params.anti_windup.enabled=false, controller.params.torque_law.lambda=2.0]
     paper: {success: false, outcome: "became unstable"}
   # --- 5.3.2: null-space admittance (eq. 45) against the original one (eq. 42) ---------------
@@ -106,7 +106,7 @@ rows:
   - id: multi_contact_original_admittance
     section: "5.3.2 b"
     description: multi-contact walk, original admittance (eq. 42)
-    scenario: ../scenarios/multi_contact_walk.yaml
+    scenario: ../scenarios/multi_contact_walk_level.yaml
     sets: [controller.params.tasks.feet.admittance.null_space=false,
            controller.params.tasks.hands.admittance.null_space=false]
     paper: {success: false, outcome: "internal forces disrupt the force distribution: ratios and forces tracked worse (Figs. 18, 20)"}

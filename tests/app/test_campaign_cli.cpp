@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "mcid/config/campaign_loader.hpp"
+#include "mcid/config/outcome_table_loader.hpp"
+
 namespace mcid::test {
 namespace {
 
@@ -100,8 +103,24 @@ TEST(CampaignCli, DryRunExpandsStudiesConditionsAndSeedsDeterministically) {
   EXPECT_EQ(push(runs[0]), push(runs[4]));
   EXPECT_NE(push(runs[0]), push(runs[1]));
   EXPECT_NE(runs[0].find("--no-log"), std::string::npos);
+  // The study's fixed overrides reach every run (the QP's wall-clock budget off: reproducible).
+  for (const auto& r : runs)
+    EXPECT_NE(r.find("--set 'controller.params.qp.time_limit_fraction=0'"), std::string::npos) << r;
   EXPECT_NE(runs[9].find("--seed 5"), std::string::npos);
   EXPECT_EQ(runs[9].find("--push"), std::string::npos);
+}
+
+TEST(CampaignCli, TheShippedCampaignsAndTheOutcomeTableLoad) {
+  for (const char* name : {"smoke", "robustness", "push_recovery"}) {
+    const std::string file = sourceRoot() + "/config/campaigns/" + name + ".yaml";
+    EXPECT_NO_THROW(config::loadCampaign(file)) << file;
+  }
+  const config::Campaign robustness =
+      config::loadCampaign(sourceRoot() + "/config/campaigns/robustness.yaml");
+  for (const auto& study : robustness.studies) EXPECT_GE(study.seeds.size(), 200u) << study.name;
+  config::OutcomeTable table;
+  ASSERT_NO_THROW(table = config::loadOutcomeTable(config::defaultOutcomeTablePath()));
+  EXPECT_GE(table.rows.size(), 15u);
 }
 
 TEST(CampaignCli, MergesSummariesIntoFallRatesWithWilsonIntervals) {

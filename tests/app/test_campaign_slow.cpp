@@ -43,10 +43,12 @@ std::vector<json> readJsonl(const std::string& path) {
   return out;
 }
 
-/// What a run's summary says, without what depends on the machine (wall time).
+/// What a run's summary says, without what depends on the machine: wall time, and the ticks
+/// whose solve overran the control period (counted; with the QP budget off they change nothing).
 json physics(json summary) {
   summary.erase("wall_time");
   summary["metrics"].erase("real_time_factor");
+  summary["metrics"].erase("deadline_misses");
   return summary;
 }
 

@@ -62,8 +62,8 @@ std::vector<RunSpec> expandCampaign(const config::Campaign& campaign, const std:
       conditions = std::move(crossed);
     }
     for (std::size_t c = 0; c < conditions.size(); ++c) {
-      std::string label, sets_text;
-      std::vector<std::string> sets;
+      std::string label;
+      std::vector<std::string> sets = study.sets;
       for (const auto* value : conditions[c]) {
         label += (label.empty() ? "" : " ") + value->label;
         sets.insert(sets.end(), value->sets.begin(), value->sets.end());

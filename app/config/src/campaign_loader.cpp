@@ -58,8 +58,8 @@ std::vector<std::string> readValues(const YamlNode& n) {
 }
 
 void readStudy(const YamlNode& n, CampaignStudy& s) {
-  n.allowOnly({"name", "scenario", "seeds", "duration", "grid", "pushes", "noise", "latency",
-               "model_error", "recovery_curve", "goal"});
+  n.allowOnly({"name", "scenario", "seeds", "duration", "sets", "grid", "pushes", "noise",
+               "latency", "model_error", "recovery_curve", "goal"});
   s.scenario = resolveRelativeTo(n["scenario"].asString(), n.file());
   if (!std::filesystem::exists(s.scenario))
     n["scenario"].fail("scenario file not found: " + s.scenario);
@@ -85,6 +85,16 @@ void readStudy(const YamlNode& n, CampaignStudy& s) {
   if (n.has("duration")) {
     s.duration = n["duration"].asDouble();
     if (!(*s.duration > 0.0)) n["duration"].fail("expected a positive number");
+  }
+  if (n.has("sets")) {
+    const YamlNode sets = n["sets"];
+    if (!sets.isSequence()) sets.fail("expected a list of key.path=value overrides");
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      const std::string set = sets.at(i).asString();
+      if (set.find('=') == std::string::npos || set.front() == '=')
+        sets.at(i).fail("expected key.path=value, got '" + set + "'");
+      s.sets.push_back(set);
+    }
   }
   if (n.has("grid")) {
     const YamlNode grid = n["grid"];

@@ -43,6 +43,7 @@ struct CampaignStudy {
   std::string scenario;  ///< absolute path of the scenario file
   std::vector<std::uint64_t> seeds;
   std::optional<double> duration;  ///< s, overrides the scenario's
+  std::vector<std::string> sets;  ///< "key.path=value" for every run of the study (not a grid axis)
   std::vector<GridAxis> grid;
   std::vector<PushSpec> pushes;  ///< all of them act in every run
   /// Draw the push-recovery curve (largest survived impulse against push direction).
