@@ -33,9 +33,10 @@ anti_windup:
   torque_fraction: 0.1
   max_base_linear_acceleration: [0.5, 0.5, 10.0]
   max_base_angular_acceleration_deg: [5, 5, 5]
+  rescale_velocity_error: true
 # Not in the paper (see docs/control.md); listed so that `--set controller.params.<key>` reaches them.
 dcm: {enabled: true, poles: [3.0, 4.0, 20.0], zmp_response_rate: 25.0, integral_limit: 0.05, max_zmp_modification: 0.10}
-estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, accelerometer_calibration_time: 0}  # tilt observer gains (ref. [20]); IMU calibration: docs/bullet_sim.md
+estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, yaw: plan, accelerometer_calibration_time: 0}  # tilt observer gains (ref. [20]); base yaw: plan or gyro; IMU calibration: docs/bullet_sim.md
 joint_limits: {position_margin: 0.02, position_horizon: 0.1, velocity_horizon: 0.02, velocity_fraction: 1.0}
 self_collision: {pairs: [], influence_distance: 0.08, safety_distance: 0.02, damping: 1.0, horizon: 0.02}
 qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_iterations: 1000, time_limit_us: 0, time_limit_fraction: 0.5, secondary_min_us: 1000, ipopt_tolerance: 1.0e-6}  # budget of the chain: time_limit_us, or this fraction of the control period (0: none); Ipopt (fallback, its tolerance) starts only with secondary_min_us left
