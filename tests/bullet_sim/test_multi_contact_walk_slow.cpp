@@ -117,12 +117,16 @@ TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
 
 // Issue 11.6, the paper's ablation: the same walk with the original admittance of eq. 42 (no
 // null-space projection). The paper found it fails earlier; on TALOS with the level plates it
-// finishes under the same criteria (measured: final CoM 2.5 cm, palm ratio errors ≤ 0.022).
+// finishes under the same criteria (measured: final CoM 2.5 cm, palm ratio errors ≤ 0.022) with
+// an ideal plant. With the robot configuration's sensing, latency and model error (seed 1) it
+// falls at 15.2 s (a knee on the ground), as the paper's did, while the null-space walk above
+// finishes under them: the ablation's difference, not yet measured over seeds (open).
 TEST(MultiContactWalkSlow, FinishesWithTheOriginalAdmittanceToo) {
   const ScenarioRun run =
       runScenario(kWalk, "multi_contact_eq42",
                   "--set controller.params.tasks.feet.admittance.null_space=false"
-                  " --set controller.params.tasks.hands.admittance.null_space=false");
+                  " --set controller.params.tasks.hands.admittance.null_space=false " +
+                      kIdealPlant);
   expectTheWalkSucceeds(run);
 }
 

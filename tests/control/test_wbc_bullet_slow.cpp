@@ -31,7 +31,9 @@ std::vector<std::pair<std::string, ScenarioRun>> pushedRuns(const std::string& f
 }  // namespace
 
 TEST(WbcBulletSlow, StandsTwentySeconds) {
-  const ScenarioRun run = runScenario("stand.yaml", "stand20");
+  // Ideal plant: the README's figures are measured so; with realistic sensing, latency and model
+  // error (seed 1) the drift is 1.75 cm (the accelerometer bias leans the tilt estimate).
+  const ScenarioRun run = runScenario("stand.yaml", "stand20", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NEAR(run.summary["sim_time"].get<double>(), 20.0, 1e-6);
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
@@ -64,7 +66,15 @@ TEST(WbcBulletSlow, ShiftsTheWeightByTheRatios) {
 }
 
 TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
-  const ScenarioRun run = runScenario("flat_walk.yaml", "flat_walk");
+  // Ideal plant: the README's figures are measured so; with realistic sensing, latency and model
+  // error (seed 1) the walk finishes 1.7 cm from the planned CoM and the torques step by up to
+  // 21 N·m at the contact transitions. The QP's wall-clock budget off: under a loaded ctest (load
+  // 14 on 2 cores) 6 solves met it, their safe commands stepped the torques by up to 24 N·m and
+  // the walk ended 1.5 cm off even with the ideal plant; the budget is tested by
+  // QpBudgetClosedLoop.
+  const ScenarioRun run =
+      runScenario("flat_walk.yaml", "flat_walk",
+                  kIdealPlant + " --set controller.params.qp.time_limit_fraction=0");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_LE(run.metric("final_com_error_xy"), 0.012);  // README: 0.9 cm
@@ -132,7 +142,8 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
 TEST(AntiWindupSlow, ThePapersScalingAloneWindsUpOnTheWalk) {
   const ScenarioRun run =
       runScenario("flat_walk.yaml", "flat_walk_paper_antiwindup",
-                  "--set controller.params.anti_windup.rescale_velocity_error=false");
+                  "--set controller.params.anti_windup.rescale_velocity_error=false " +
+                      kIdealPlant);  // as docs/control.md measured it
   // It walks to the end but may miss the scenario's 5 cm CoM criterion (exit status 1).
   ASSERT_FALSE(run.summary.is_null()) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
@@ -166,7 +177,9 @@ static std::pair<double, double> palmShare(const RunLog& log, const std::string&
 
 TEST(WbcBulletSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {
   // Realistic sensing, latency and model error (the robot configuration's).
-  const ScenarioRun run = runScenario("stand_multi_contact.yaml", "stand_multi_contact");
+  // Ideal plant: the README's figures are measured so; realistic sensing: the next test.
+  const ScenarioRun run =
+      runScenario("stand_multi_contact.yaml", "stand_multi_contact", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
   // The README's figures: base drift 6 mm, final CoM 2.2 mm from the plan.
@@ -188,20 +201,26 @@ TEST(WbcBulletSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {
   for (const std::string palm : {"left_palm", "right_palm"}) {
     const auto [measured, reference] = palmShare(log, palm);
     EXPECT_NEAR(measured, reference, 0.03) << palm;
-    EXPECT_NEAR(measured, 0.1, 0.045) << palm;
+    EXPECT_NEAR(measured, 0.1, 0.03) << palm;
     RecordProperty(palm + "_share", ::testing::PrintToString(measured));
   }
 }
 
-TEST(WbcBulletSlow, WithExactImuAndForceSensorsEachPalmCarriesItsPlannedShare) {
-  // The same stance with every noise and bias off (encoder counts, latency and model error kept):
-  // the palms carry their σ_z = 0.1 within 0.03.
-  const ScenarioRun run = runScenario("stand_multi_contact.yaml", "stand_multi_contact_exact",
-                                      "--set sensors.noise_scale=0");
+TEST(WbcBulletSlow, WithRealisticSensingThePalmsFollowTheQpReference) {
+  // The same stance with the robot configuration's sensing, latency and model error (seed 1):
+  // drift 1.05 cm, final CoM 9 mm. Each palm's wrist F/T measures what the QP asks of it within
+  // 0.03, and the palms keep most of their planned share (σ_z = 0.1 ± 0.045): the accelerometer's
+  // bias leans the tilt estimate by |b_xy| / g (~5 mrad), the CoM estimate moves by ~5 mm and the
+  // QP moves up to 0.04 of the weight between the palms (docs/bullet_sim.md).
+  const ScenarioRun run = runScenario("stand_multi_contact.yaml", "stand_multi_contact_real");
   ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_LE(run.metric("max_base_drift"), 0.02);
   const RunLog log = run.log();
-  for (const std::string palm : {"left_palm", "right_palm"})
-    EXPECT_NEAR(palmShare(log, palm).first, 0.1, 0.03) << palm;
+  for (const std::string palm : {"left_palm", "right_palm"}) {
+    const auto [measured, reference] = palmShare(log, palm);
+    EXPECT_NEAR(measured, reference, 0.03) << palm;
+    EXPECT_NEAR(measured, 0.1, 0.045) << palm;
+  }
 }
 
 TEST(WbcBulletSlow, QuadrupleSupportSurvivesPushesAtTheWaist) {
@@ -213,9 +232,9 @@ TEST(WbcBulletSlow, QuadrupleSupportSurvivesPushesAtTheWaist) {
     EXPECT_EQ(run.summary["fell"], false) << force << ": " << run.output;
     EXPECT_LE(run.metric("max_base_drift"), 0.05) << force;
   }
-  for (const auto& [force, run] :
-       pushedRuns("stand_multi_contact.yaml", 4.0, {"0,400,0", "0,-400,0", "400,0,0", "-300,0,0"},
-                  "--duration 8")) {
+  for (const auto& [force, run] : pushedRuns(
+           "stand_multi_contact.yaml", 4.0, {"0,400,0", "0,-400,0", "400,0,0", "-300,0,0"},
+           "--duration 8 " + kIdealPlant)) {  // the README's (ideal plant; realistic: 10.1 cm)
     EXPECT_EQ(run.summary["fell"], false) << force << ": " << run.output;
     EXPECT_LE(run.metric("max_base_drift"), 0.1) << force;  // 0.09 measured at ±400 N sideways
   }

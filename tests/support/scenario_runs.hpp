@@ -57,6 +57,17 @@ inline RunLog readRunLog(const std::string& dir) {
   return log;
 }
 
+/// `mcid run` overrides for an ideal plant: exact sensors (no noise or bias, no encoder counts,
+/// the simulator's joint velocities), no actuation latency, the plant's robot equal to its URDF.
+/// For the slow tests that hold README figures measured that way; each says why, and what
+/// realistic sensing gives (docs/bullet_sim.md, "What realistic sensing does to the shipped
+/// scenarios").
+inline const std::string kIdealPlant =
+    "--set sensors.noise_scale=0 --set sensors.encoders.resolution=0 "
+    "--set sensors.encoders.velocity_from=simulator --set plant.actuation_latency_ticks=0 "
+    "--set plant.model_error.mass=0 --set plant.model_error.com=0 "
+    "--set plant.model_error.inertia=0";
+
 /// A finished `mcid run` of a shipped scenario.
 struct ScenarioRun {
   int exit_code = -1;
