@@ -1,6 +1,7 @@
 // Timings of the planner: the CoM feasible region of each shipped stance (problem build included;
 // goal ≤ 0.5 ms for four_contacts, the palms on the 45° plates), the torque-limited region of
-// TALOS at its default posture, the CoM trajectory of each shipped plan (goal ≤ 1 s for the
+// TALOS at its default posture (goal ≤ 2 ms; each region also with GLPK, for the ratio), the CoM
+// trajectory of each shipped plan (goal ≤ 1 s for the
 // 11-step walk) and the per-tick queries the controller makes. Each benchmark also reports the
 // per-call median and p99 (counters median_us, p99_us). Run:
 //   build/benchmarks/bench_planning --benchmark_repetitions=5
@@ -47,11 +48,19 @@ void timed(benchmark::State& state, Body&& body) {
   state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
 }
 
-void BM_FeasibleRegion(benchmark::State& state, const std::string& stance_file) {
+FeasibleRegionSettings regionSettings(LpBackend backend, EdgeOrder order = EdgeOrder::automatic) {
+  FeasibleRegionSettings settings;
+  settings.lp_backend = backend;
+  settings.edge_order = order;
+  return settings;
+}
+
+void BM_FeasibleRegion(benchmark::State& state, const std::string& stance_file, LpBackend backend) {
   const StaticStance stance = config::loadStance(configFile("stances/" + stance_file + ".yaml"));
+  const FeasibleRegionSettings settings = regionSettings(backend);
   int lps = 0, vertices = 0;
   timed(state, [&] {
-    const FeasibleRegion r = computeFeasibleRegion(stance);
+    const FeasibleRegion r = computeFeasibleRegion(stance, settings);
     lps = r.lp_count;
     vertices = static_cast<int>(r.vertices.size());
     benchmark::DoNotOptimize(r.vertices.data());
@@ -59,14 +68,32 @@ void BM_FeasibleRegion(benchmark::State& state, const std::string& stance_file) 
   state.counters["lps"] = lps;
   state.counters["vertices"] = vertices;
 }
-BENCHMARK_CAPTURE(BM_FeasibleRegion, two_feet, "two_feet")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, staggered_feet, "staggered_feet")
+// Each region with mcid's dense simplex (the default) and with GLPK, in the same run: report the
+// ratio of the two.
+BENCHMARK_CAPTURE(BM_FeasibleRegion, two_feet, "two_feet", LpBackend::dense_simplex)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts, "four_contacts")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts_capped, "four_contacts_capped")
+BENCHMARK_CAPTURE(BM_FeasibleRegion, two_feet_glpk, "two_feet", LpBackend::glpk)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion, staggered_feet, "staggered_feet", LpBackend::dense_simplex)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion, staggered_feet_glpk, "staggered_feet", LpBackend::glpk)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts, "four_contacts", LpBackend::dense_simplex)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts_glpk, "four_contacts", LpBackend::glpk)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion,
+                  four_contacts_capped,
+                  "four_contacts_capped",
+                  LpBackend::dense_simplex)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegion,
+                  four_contacts_capped_glpk,
+                  "four_contacts_capped",
+                  LpBackend::glpk)
     ->Unit(benchmark::kMicrosecond);
 
-void BM_FeasibleRegionTorqueLimited(benchmark::State& state) {
+void BM_FeasibleRegionTorqueLimited(benchmark::State& state, LpBackend backend, EdgeOrder order) {
   const RobotConfig cfg = config::loadRobotConfig(config::defaultRobotConfigPath());
   const Model model = buildModelFromUrdf(cfg.urdf_path);
   Data data(model);
@@ -74,15 +101,37 @@ void BM_FeasibleRegionTorqueLimited(benchmark::State& state) {
   q[2] = cfg.default_base_height;
   for (const auto& [joint, angle] : cfg.default_posture) q[7 + model.jointIndex(joint)] = angle;
   const StaticStance stance = stanceAtPosture(model, data, q, cfg.surfaces);
+  const FeasibleRegionSettings settings = regionSettings(backend, order);
   int lps = 0;
   timed(state, [&] {
-    const FeasibleRegion r = computeFeasibleRegion(stance);
+    const FeasibleRegion r = computeFeasibleRegion(stance, settings);
     lps = r.lp_count;
     benchmark::DoNotOptimize(r.vertices.data());
   });
   state.counters["lps"] = lps;
 }
-BENCHMARK(BM_FeasibleRegionTorqueLimited)->Unit(benchmark::kMicrosecond);
+// The default (dense simplex, angular sweep) against GLPK with the same sweep, and against the
+// configuration before the dense simplex (GLPK, largest uncertainty first): the README's ratio.
+BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
+                  dense_simplex,
+                  LpBackend::dense_simplex,
+                  EdgeOrder::automatic)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
+                  glpk_sweep,
+                  LpBackend::glpk,
+                  EdgeOrder::angular_sweep)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
+                  glpk_largest_uncertainty,
+                  LpBackend::glpk,
+                  EdgeOrder::largest_uncertainty)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
+                  dense_simplex_largest_uncertainty,
+                  LpBackend::dense_simplex,
+                  EdgeOrder::largest_uncertainty)
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_ComTrajectory(benchmark::State& state, const std::string& plan_file) {
   const ContactPlan plan = config::loadContactPlan(configFile("plans/" + plan_file + ".yaml"));

@@ -16,6 +16,8 @@ mcid_add_module(optimization
   PUBLIC_DEPS mcid::core Eigen3::Eigen
   PRIVATE_DEPS mcid_deps::suitesparse PkgConfig::IPOPT)
 
-# Linear programs (CoM feasible regions, planning/): LpSolver with the GLPK simplex backend.
-target_sources(mcid_optimization PRIVATE src/glpk_lp_solver.cpp)
+# Linear programs (CoM feasible regions, planning/): LpSolver with two backends, GLPK's simplex and
+# mcid's dense bounded simplex.
+target_sources(mcid_optimization PRIVATE src/lp_solver.cpp src/glpk_lp_solver.cpp
+                                         src/dense_simplex_lp_solver.cpp)
 target_link_libraries(mcid_optimization PRIVATE mcid_deps::glpk)

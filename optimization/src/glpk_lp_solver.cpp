@@ -3,40 +3,19 @@
 #include <cmath>
 #include <vector>
 
+#include "lp_input_check.hpp"
 #include <glpk.h>
 
 #include "mcid/core/errors.hpp"
 
 namespace mcid {
 
-std::string_view toString(LpStatus status) {
-  switch (status) {
-    case LpStatus::optimal:
-      return "optimal";
-    case LpStatus::infeasible:
-      return "infeasible";
-    case LpStatus::unbounded:
-      return "unbounded";
-    case LpStatus::iteration_limit:
-      return "iteration limit";
-    case LpStatus::numerical_error:
-      return "numerical error";
-    case LpStatus::not_set_up:
-      return "not set up";
-  }
-  return "unknown";
-}
-
 namespace {
 
 // GLPK bound type for [lower, upper]; crossed or NaN bounds are rejected before reaching GLPK,
 // whose own error handler would abort the process.
 int boundType(double lower, double upper, const char* what, int index) {
-  MCID_THROW_UNLESS(!std::isnan(lower) && !std::isnan(upper), InputError, "LP ", what, " ", index,
-                    ": bounds must not be NaN");
-  MCID_THROW_UNLESS(lower <= upper && lower != kLpInfinity && upper != -kLpInfinity, InputError,
-                    "LP ", what, " ", index, ": expected lower <= upper, got [", lower, ", ", upper,
-                    "]");
+  detail::checkLpBounds(lower, upper, what, index);
   const bool has_lower = std::isfinite(lower);
   const bool has_upper = std::isfinite(upper);
   if (has_lower && has_upper) return lower == upper ? GLP_FX : GLP_DB;
@@ -83,16 +62,9 @@ GlpkLpSolver::GlpkLpSolver(const LpSettings& settings) : impl_(std::make_unique<
 GlpkLpSolver::~GlpkLpSolver() = default;
 
 void GlpkLpSolver::setup(const LpProblem& p) {
+  detail::checkLpProblem(p);
   const Eigen::Index m = p.A.rows();
   const Eigen::Index n = p.A.cols();
-  MCID_THROW_UNLESS(n > 0, InputError, "LP: expected at least one column, got 0");
-  MCID_CHECK_SIZE("LP row_lower", p.row_lower.size(), m);
-  MCID_CHECK_SIZE("LP row_upper", p.row_upper.size(), m);
-  MCID_CHECK_SIZE("LP col_lower", p.col_lower.size(), n);
-  MCID_CHECK_SIZE("LP col_upper", p.col_upper.size(), n);
-  MCID_CHECK_SIZE("LP objective", p.objective.size(), n);
-  MCID_THROW_UNLESS(p.A.allFinite() && p.objective.allFinite(), InputError,
-                    "LP: matrix and objective must be finite");
   Impl& d = *impl_;
   if (d.lp != nullptr) glp_delete_prob(d.lp);
   d.lp = glp_create_prob();

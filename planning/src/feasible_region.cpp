@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <Eigen/LU>
 
 #include "mcid/core/errors.hpp"
-#include "mcid/optimization/glpk_lp_solver.hpp"
 
 namespace mcid {
 
@@ -65,8 +65,11 @@ namespace {
 // plus the optional normal-force caps and wrench rows. c_z drops out: the region is a prism.
 class StaticEquilibriumLp {
  public:
-  StaticEquilibriumLp(const StaticStance& stance, double max_extent, const LpSettings& settings)
-      : solver_(settings) {
+  StaticEquilibriumLp(const StaticStance& stance,
+                      double max_extent,
+                      LpBackend backend,
+                      const LpSettings& settings)
+      : solver_(makeLpSolver(backend, settings)) {
     validateStance(stance);
     const std::size_t L = stance.contacts.size();
     int n_lambda = 0;
@@ -122,15 +125,15 @@ class StaticEquilibriumLp {
     p.col_lower.tail<2>() = box_lo_;
     p.col_upper.tail<2>() = box_hi_;
     p.objective = Eigen::VectorXd::Zero(cols_);
-    solver_.setup(p);
+    solver_->setup(p);
     objective_ = Eigen::VectorXd::Zero(cols_);
   }
 
   /// Support point of the region in direction d (world xy), or the LP status on failure.
   LpStatus support(const Eigen::Vector2d& d, Eigen::Vector2d& point) {
     objective_.tail<2>() = d;
-    solver_.setObjective(objective_, LpSense::maximize);
-    const LpResult& r = solver_.solve();
+    solver_->setObjective(objective_, LpSense::maximize);
+    const LpResult& r = solver_->solve();
     if (r.status == LpStatus::optimal) point = r.x.tail<2>() + origin_.head<2>();
     return r.status;
   }
@@ -138,10 +141,10 @@ class StaticEquilibriumLp {
   bool feasibleAt(const Eigen::Vector2d& com_xy) {
     const Eigen::Vector2d c = com_xy - origin_.head<2>();
     if ((c.array() < box_lo_.array()).any() || (c.array() > box_hi_.array()).any()) return false;
-    solver_.setColumnBounds(cols_ - 2, c.x(), c.x());
-    solver_.setColumnBounds(cols_ - 1, c.y(), c.y());
-    solver_.setObjective(objective_.setZero(), LpSense::minimize);
-    return solver_.solve().status == LpStatus::optimal;
+    solver_->setColumnBounds(cols_ - 2, c.x(), c.x());
+    solver_->setColumnBounds(cols_ - 1, c.y(), c.y());
+    solver_->setObjective(objective_.setZero(), LpSense::minimize);
+    return solver_->solve().status == LpStatus::optimal;
   }
 
   /// True if a region point lies on the search box (the region is unbounded there).
@@ -151,7 +154,7 @@ class StaticEquilibriumLp {
   }
 
  private:
-  GlpkLpSolver solver_;
+  std::unique_ptr<LpSolver> solver_;
   Eigen::Vector3d origin_;
   Eigen::Vector2d box_lo_, box_hi_;
   Eigen::VectorXd objective_;
@@ -188,7 +191,7 @@ double uncertaintyArea(const Node& a, const Node& b, Eigen::Vector2d& outer_vert
 
 FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
                                      const FeasibleRegionSettings& settings) {
-  StaticEquilibriumLp lp(stance, settings.max_extent, settings.lp);
+  StaticEquilibriumLp lp(stance, settings.max_extent, settings.lp_backend, settings.lp);
   FeasibleRegion region;
   std::vector<Node> nodes;
   // Three initial directions 120° apart; the offset avoids starting exactly normal to the
@@ -211,8 +214,14 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
     nodes.push_back(node);
   }
   region.status = RegionStatus::ok;
+  // Sweeping the edges in angular order gives each LP a direction next to the previous one, so
+  // the warm-started engine starts from a neighbouring vertex: about 2 pivots per LP instead of
+  // 15 on TALOS's torque-limited region.
+  const bool sweep =
+      settings.edge_order == EdgeOrder::angular_sweep ||
+      (settings.edge_order == EdgeOrder::automatic && settings.area_tolerance <= 0.0);
+  std::size_t cursor = 0;
   while (true) {
-    // Pick the open edge with the largest uncertainty area.
     double total_area = 0.0, best_area = -1.0;
     std::size_t best = nodes.size();
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -224,6 +233,13 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
         a.edge_final = true;
         continue;
       }
+      if (std::abs(a.direction.dot(b.point - a.point)) <= settings.tolerance ||
+          std::abs(b.direction.dot(a.point - b.point)) <= settings.tolerance) {
+        // The edge lies on a support line already found (a tie: the LP for that direction
+        // answered with a point of a whole supporting edge): it is a true edge, no LP needed.
+        a.edge_final = true;
+        continue;
+      }
       Eigen::Vector2d outer;
       const double area = uncertaintyArea(a, b, outer);
       total_area += area;
@@ -231,6 +247,17 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
         best_area = area;
         best = i;
       }
+    }
+    if (sweep && best != nodes.size()) {
+      // The first open edge from the cursor on.
+      for (std::size_t k = 0; k < nodes.size(); ++k) {
+        const std::size_t i = (cursor + k) % nodes.size();
+        if (!nodes[i].edge_final) {
+          best = i;
+          break;
+        }
+      }
+      cursor = best;
     }
     if (best == nodes.size()) break;
     if (settings.area_tolerance > 0.0 && total_area <= settings.area_tolerance) break;
@@ -279,9 +306,10 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
 
 bool isStaticallyFeasible(const StaticStance& stance,
                           const Eigen::Vector2d& com_xy,
-                          const LpSettings& settings) {
+                          const LpSettings& settings,
+                          LpBackend backend) {
   MCID_THROW_UNLESS(com_xy.allFinite(), InputError, "isStaticallyFeasible: CoM must be finite");
-  StaticEquilibriumLp lp(stance, FeasibleRegionSettings{}.max_extent, settings);
+  StaticEquilibriumLp lp(stance, FeasibleRegionSettings{}.max_extent, backend, settings);
   return lp.feasibleAt(com_xy);
 }
 

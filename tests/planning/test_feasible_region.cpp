@@ -83,8 +83,10 @@ TEST(FeasibleRegion, CoplanarFeetGiveTheHullOfTheCorners) {
       EXPECT_LT(hausdorffDistance(r.vertices, hull), 1e-7) << "mu " << mu;
       EXPECT_EQ(r.vertices.size(), hull.size());
       EXPECT_GT(signedArea(r.vertices), 0.0);  // counter-clockwise
-      // Exact mode costs one LP per vertex and one per edge.
-      EXPECT_EQ(r.lp_count, 2 * static_cast<int>(r.vertices.size())) << "mu " << mu;
+      // Exact mode costs one LP per vertex and one per edge, less one per tie (an LP whose
+      // direction is normal to a region edge finalises that edge with its answer).
+      EXPECT_LE(r.lp_count, 2 * static_cast<int>(r.vertices.size())) << "mu " << mu;
+      EXPECT_GE(r.lp_count, 2 * static_cast<int>(r.vertices.size()) - 3) << "mu " << mu;
     }
   }
 }
@@ -298,6 +300,59 @@ TEST(Polygon, HullKeepsCornersNearDuplicates) {
   EXPECT_NEAR(signedDistance(h, {2, 0.5}), 1.0 - 1e-9, 1e-12);
   const Polygon2d grown = offsetConvexPolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 0.1);
   EXPECT_NEAR(signedArea(grown), 1.44, 1e-12);
+}
+
+// Oracle 8: a second LP engine and a second edge order. mcid's dense simplex (the default) and
+// GLPK give the same polygon, swept in angular order or refined largest-uncertainty first, each
+// within one LP per vertex and one per edge; the fixed-CoM query agrees too.
+TEST(FeasibleRegion, BackendsAndEdgeOrdersGiveTheSameRegion) {
+  StaticStance capped = fourContactStance(0.6);
+  capped.max_normal_force = {kLpInfinity, kLpInfinity, 300.0, 300.0};
+  StaticStance stepped = feetStance(0.7);
+  stepped.contacts[0].p_WS = {0.3, 0.1, 0.2};
+  stepped.contacts[0].R_WS = rpy(0.1, -0.2, 0.3);
+  int cases = 0;
+  for (const StaticStance& s : {feetStance(0.0), feetStance(0.7), fourContactStance(0.0),
+                                fourContactStance(0.5), fourContactStance(0.8), capped, stepped}) {
+    FeasibleRegionSettings glpk;
+    glpk.lp_backend = LpBackend::glpk;
+    glpk.edge_order = EdgeOrder::largest_uncertainty;
+    const FeasibleRegion reference = computeFeasibleRegion(s, glpk);
+    ASSERT_EQ(reference.status, RegionStatus::ok);
+    for (LpBackend backend : {LpBackend::dense_simplex, LpBackend::glpk})
+      for (EdgeOrder order : {EdgeOrder::automatic, EdgeOrder::largest_uncertainty}) {
+        FeasibleRegionSettings settings;
+        settings.lp_backend = backend;
+        settings.edge_order = order;
+        const FeasibleRegion r = computeFeasibleRegion(s, settings);
+        ASSERT_EQ(r.status, RegionStatus::ok);
+        EXPECT_LT(hausdorffDistance(r.vertices, reference.vertices), 1e-9) << cases;
+        EXPECT_EQ(r.vertices.size(), reference.vertices.size()) << cases;
+        EXPECT_LE(r.lp_count, 2 * static_cast<int>(r.vertices.size())) << cases;
+        ++cases;
+      }
+    const Polygon2d inside = offsetConvexPolygon(reference.vertices, -1e-4);
+    const Polygon2d outside = offsetConvexPolygon(reference.vertices, 1e-4);
+    for (std::size_t i = 0; i < inside.size(); ++i) {
+      EXPECT_TRUE(isStaticallyFeasible(s, inside[i], {}, LpBackend::dense_simplex));
+      EXPECT_TRUE(isStaticallyFeasible(s, inside[i], {}, LpBackend::glpk));
+      EXPECT_FALSE(isStaticallyFeasible(s, outside[i], {}, LpBackend::dense_simplex));
+      EXPECT_FALSE(isStaticallyFeasible(s, outside[i], {}, LpBackend::glpk));
+    }
+  }
+  EXPECT_EQ(cases, 28);
+  // The empty and the unbounded stance get the same status from both engines.
+  StaticStance ceiling;
+  ceiling.contacts = {rectangle("ceiling", {0, 0, 2}, rpy(M_PI, 0, 0), 0.2, 0.2, 0.5)};
+  StaticStance walls;
+  walls.contacts = {rectangle("w1", {-0.5, 0, 1}, rpy(0, M_PI / 2, 0), 0.2, 0.2, 1.0),
+                    rectangle("w2", {0.5, 0, 1}, rpy(0, -M_PI / 2, 0), 0.2, 0.2, 1.0)};
+  for (LpBackend backend : {LpBackend::dense_simplex, LpBackend::glpk}) {
+    FeasibleRegionSettings settings;
+    settings.lp_backend = backend;
+    EXPECT_EQ(computeFeasibleRegion(ceiling, settings).status, RegionStatus::empty);
+    EXPECT_EQ(computeFeasibleRegion(walls, settings).status, RegionStatus::unbounded);
+  }
 }
 
 }  // namespace mcid::test

@@ -139,4 +139,24 @@ TEST(TorqueLimitedRegion, MembershipAgreesWithIndependentLp) {
   EXPECT_TRUE(wider);
 }
 
+// The torque-limited region (30 joint-torque rows) is the same polygon from mcid's dense simplex
+// in angular sweep (the default) as from GLPK refining largest-uncertainty first (the engine and
+// order before the dense simplex), to 1e-9 m, with the same vertices.
+TEST(TorqueLimitedRegion, DenseSimplexMatchesGlpk) {
+  Talos t;
+  for (double fraction : {1.0, 0.6, 0.3}) {
+    const StaticStance s = t.stance(true, fraction);
+    FeasibleRegionSettings glpk;
+    glpk.lp_backend = LpBackend::glpk;
+    glpk.edge_order = EdgeOrder::largest_uncertainty;
+    const FeasibleRegion reference = computeFeasibleRegion(s, glpk);
+    const FeasibleRegion r = computeFeasibleRegion(s);
+    ASSERT_EQ(reference.status, RegionStatus::ok) << fraction;
+    ASSERT_EQ(r.status, RegionStatus::ok) << fraction;
+    EXPECT_LT(hausdorffDistance(r.vertices, reference.vertices), 1e-9) << fraction;
+    EXPECT_EQ(r.vertices.size(), reference.vertices.size()) << fraction;
+    EXPECT_GT(r.lp_count, 60) << fraction;
+  }
+}
+
 }  // namespace mcid::test

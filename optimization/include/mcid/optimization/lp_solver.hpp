@@ -1,6 +1,6 @@
 #pragma once
 // A small linear-programming interface, so that the feasible-region code does not depend on a
-// particular LP engine (GLPK today; CLP or HiGHS could be swapped in):
+// particular LP engine (GLPK, or mcid's dense bounded simplex; CLP or HiGHS could be swapped in):
 //
 //   optimise  cᵀx   subject to  row_lower ≤ A x ≤ row_upper,  col_lower ≤ x ≤ col_upper.
 //
@@ -9,6 +9,7 @@
 // solve() calls, each warm-started from the previous basis.
 
 #include <limits>
+#include <memory>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -52,6 +53,15 @@ struct LpResult {
   int iterations = 0;  ///< simplex iterations of this solve
 };
 
+/// The LP engines behind LpSolver. Callers name theirs explicitly (see FeasibleRegionSettings).
+enum class LpBackend {
+  glpk,           ///< GLPK's primal simplex (GlpkLpSolver): any size, sparse
+  dense_simplex,  ///< mcid's dense bounded simplex (DenseSimplexLpSolver): small LPs, fast warm
+                  ///< starts
+};
+
+std::string_view toString(LpBackend backend);
+
 class LpSolver {
  public:
   virtual ~LpSolver() = default;
@@ -66,5 +76,7 @@ class LpSolver {
   /// Solves from the current basis. Never throws for numerical outcomes: see the status.
   virtual const LpResult& solve() = 0;
 };
+
+std::unique_ptr<LpSolver> makeLpSolver(LpBackend backend, const LpSettings& settings = {});
 
 }  // namespace mcid

@@ -41,15 +41,31 @@ struct StaticStance {
 /// wrench-limit rows of the wrong width.
 void validateStance(const StaticStance& stance);
 
+/// Which open edge of the inner polygon the next support LP refines.
+enum class EdgeOrder {
+  automatic,            ///< angular_sweep in exact mode, largest_uncertainty with an area tolerance
+  angular_sweep,        ///< the edges in turn around the polygon: each LP's direction lies next to
+                        ///< the previous one, so a warm-started engine needs few pivots
+  largest_uncertainty,  ///< the edge of largest uncertainty area first: the best early stop
+};
+
 struct FeasibleRegionSettings {
   /// An edge is final when the support in its outward normal exceeds it by at most this (m).
   double tolerance = 1e-7;
   /// 0: exact polygon. > 0: stop once the area between inner and outer polygon is below it (m²).
   double area_tolerance = 0.0;
   int max_lps = 2000;
+  /// Exact mode refines every edge until it is final, so the order does not change the polygon
+  /// (nor the LP count), only the LPs' warm starts.
+  EdgeOrder edge_order = EdgeOrder::automatic;
   /// Half-size (m) of the CoM search box around the contacts; a region touching it is reported
   /// `unbounded`.
   double max_extent = 10.0;
+  /// The LP engine of the support queries. The region's LPs share their rows and differ in the
+  /// objective, so mcid's dense simplex answers each from the previous vertex in a few pivots
+  /// (about 40× faster than GLPK on TALOS's torque-limited region, see bench_planning); GLPK
+  /// stays available as the independent engine.
+  LpBackend lp_backend = LpBackend::dense_simplex;
   LpSettings lp;
 };
 
@@ -79,6 +95,7 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
 /// True if the robot can stand still with its CoM above `com_xy` (one fixed-CoM LP).
 bool isStaticallyFeasible(const StaticStance& stance,
                           const Eigen::Vector2d& com_xy,
-                          const LpSettings& settings = {});
+                          const LpSettings& settings = {},
+                          LpBackend backend = LpBackend::dense_simplex);
 
 }  // namespace mcid
