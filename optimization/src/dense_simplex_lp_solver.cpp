@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lp_input_check.hpp"
 #include <Eigen/LU>
 
-#include "lp_input_check.hpp"
 #include "mcid/core/errors.hpp"
 
 namespace mcid {
@@ -14,10 +14,11 @@ namespace {
 
 // Tolerances on the row-scaled problem (every row of A has max-norm 1).
 constexpr double kFeasibilityTol = 1e-9;  // a basic value this far outside its bounds is infeasible
-constexpr double kHarrisTol = 0.5 * kFeasibilityTol;  // bound relaxation of the ratio test's first pass
-constexpr double kOptimalityTol = 1e-9;               // reduced costs below this do not price
-constexpr double kPivotTol = 1e-9;                    // smallest tableau entry used as a pivot
-constexpr double kMinRcond = 1e-13;  // a basis worse than this is dropped for the slack basis
+// Bound relaxation of the ratio test's first pass (Harris).
+constexpr double kHarrisTol = 0.5 * kFeasibilityTol;
+constexpr double kOptimalityTol = 1e-9;  // reduced costs below this do not price
+constexpr double kPivotTol = 1e-9;       // smallest tableau entry used as a pivot
+constexpr double kMinRcond = 1e-13;      // a basis worse than this is dropped for the slack basis
 constexpr int kPivotsPerInversion = 48;  // rebuild the tableau from a fresh LU this often
 constexpr int kDegenerateRunForBland = 30;
 
@@ -177,7 +178,8 @@ struct DenseSimplexLpSolver::Impl {
       const double alpha = -dir * T(i, q);  // rate of change of basic variable i
       const int b = head[i];
       if (alpha > kPivotTol && std::isfinite(work_upper[b]))
-        theta_max = std::min(theta_max, (work_upper[b] - x[b] + (bland ? 0.0 : kHarrisTol)) / alpha);
+        theta_max =
+            std::min(theta_max, (work_upper[b] - x[b] + (bland ? 0.0 : kHarrisTol)) / alpha);
       else if (alpha < -kPivotTol && std::isfinite(work_lower[b]))
         theta_max =
             std::min(theta_max, (x[b] - work_lower[b] + (bland ? 0.0 : kHarrisTol)) / -alpha);

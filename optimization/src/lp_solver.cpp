@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "lp_input_check.hpp"
+
 #include "mcid/core/errors.hpp"
 #include "mcid/optimization/dense_simplex_lp_solver.hpp"
 #include "mcid/optimization/glpk_lp_solver.hpp"

@@ -216,7 +216,7 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
   region.status = RegionStatus::ok;
   // Sweeping the edges in angular order gives each LP a direction next to the previous one, so
   // the warm-started engine starts from a neighbouring vertex: about 2 pivots per LP instead of
-  // 15 on TALOS's torque-limited region.
+  // 15 on a humanoid's torque-limited region (30 joint-torque rows).
   const bool sweep =
       settings.edge_order == EdgeOrder::angular_sweep ||
       (settings.edge_order == EdgeOrder::automatic && settings.area_tolerance <= 0.0);

@@ -63,8 +63,8 @@ struct FeasibleRegionSettings {
   double max_extent = 10.0;
   /// The LP engine of the support queries. The region's LPs share their rows and differ in the
   /// objective, so mcid's dense simplex answers each from the previous vertex in a few pivots
-  /// (about 40× faster than GLPK on TALOS's torque-limited region, see bench_planning); GLPK
-  /// stays available as the independent engine.
+  /// (bench_planning times both on a humanoid's torque-limited region); GLPK stays available as
+  /// the independent engine.
   LpBackend lp_backend = LpBackend::dense_simplex;
   LpSettings lp;
 };
