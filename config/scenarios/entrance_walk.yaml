@@ -14,6 +14,10 @@ controller:
   preset: bipedal
   plan: ../plans/bipedal_walk.yaml
   params:
+    # Eq. 13 anchored at touchdown and the yaw from the gyro, as in uneven_walk.yaml: with the
+    # paper's estimator the post hits turn the robot by 5 deg unseen and it falls at 10.5 s
+    # (docs/control.md, "The entrance walk").
+    estimator: {anchor: touchdown, yaw: gyro}
     # The paper's self-collision constraint (section 3.3.4) for the pairs these walks bring close:
     # an arm pushed in by a guardrail or a post must not hit the torso or a leg.
     self_collision:

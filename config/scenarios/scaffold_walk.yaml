@@ -19,7 +19,9 @@ controller:
     # plan's (docs/control.md, "Where the walks fail"): after an arm hits a guardrail the swing
     # foot lands 2-5 cm off its plan, and with the paper's planned anchors the base estimate
     # jumps by as much at each such touchdown (17 cm sideways by 11 s, and a fall).
-    estimator: {anchor: touchdown}
+    # The base yaw from the gyro, as in uneven_walk.yaml and entrance_walk.yaml: the hits turn
+    # the robot, which the plan's yaw does not see (3 of 6 perturbed runs finish, 1 of 6 with it).
+    estimator: {anchor: touchdown, yaw: gyro}
     # The paper's self-collision constraint (section 3.3.4) for the pairs these walks bring close:
     # an arm pushed in by a guardrail or a post must not hit the torso or a leg.
     self_collision:

@@ -10,6 +10,13 @@ controller:
   type: wbc
   preset: bipedal
   plan: ../plans/bipedal_walk.yaml
+  params:
+    # The base yaw integrated from the gyro instead of the plan's (a deviation from the paper,
+    # which merges the desired yaw; docs/control.md, "The uneven floor"): the tiles turn the
+    # robot by 1-4 deg, which the plan's yaw does not see. 9 of seeds 1-10 finish (6 of 10 with
+    # the plan's yaw). Eq. 13 keeps the paper's planned anchors (with `anchor: touchdown` too,
+    # seed 2 finishes and seed 1 falls).
+    estimator: {yaw: gyro}
 duration: 18.0
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1
