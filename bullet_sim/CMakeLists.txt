@@ -12,6 +12,8 @@ mcid_add_module(bullet_sim
     src/contact_sensing.cpp
     src/unexpected_contacts.cpp
     src/plant.cpp
+    src/model_error.cpp
+    src/scenario.cpp
     src/initial_configuration.cpp
     src/log_file.cpp
     src/csv_log.cpp

@@ -21,6 +21,8 @@ packages=(
   libgtest-dev libbenchmark-dev       # tests and benchmarks
   libmujoco-dev libqhull-dev  # MuJoCo, the dynamics oracle (tests only); its CMake config names qhull's headers
   python3-matplotlib       # PNG plots of runs
+  parallel                 # runs of `mcid campaign` / `mcid reproduce` (GNU parallel)
+  openssh-client openssh-server  # campaigns over ssh (--sshloginfile) and their test
   chromium                 # the replay page's headless-browser test (tests/replay)
   pybind11-dev python3-dev # the Python bindings (python/)
   python3-numpy python3-pytest python3-pandas  # their tests and the example script

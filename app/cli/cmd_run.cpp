@@ -22,7 +22,7 @@ const char* const kRunUsage =
     "usage: mcid run SCENARIO.yaml [--out DIR] [--duration S] [--seed N] [--set "
     "key.path=value]...\n"
     "                [--push LINK,T0,DT,FX,FY,FZ]... [--log-format h5|csv] [--log-rate HZ]\n"
-    "                [--log-precision single|double] [--plot] [--replay]\n"
+    "                [--log-precision single|double] [--plot] [--replay] [--no-log]\n"
     "\n"
     "Runs a closed-loop scenario headless in Bullet and writes DIR/summary.json, DIR/log.h5\n"
     "(one row per control tick), DIR/run.json (how the run was made) and, with --plot,\n"
@@ -40,6 +40,9 @@ const char* const kRunUsage =
     "  --log-precision single (default: float32 signals, float64 time) or double (h5)\n"
     "  --plot          PNG plots via /usr/bin/python3 app/plots/plot_run.py\n"
     "  --replay        DIR/replay.html, the run in a browser (also: mcid replay DIR)\n"
+    "  --no-log        write no log (campaigns: the summary is all they read)\n"
+    "  (sensing, actuation latency and model error are the robot configuration's realistic ones\n"
+    "  unless the scenario says `sensors: ideal`; --set sensors.*, plant.* reach them)\n"
     "exit status: 0 success, 1 the robot fell or missed the scenario's criteria, 2 bad input\n";
 
 namespace {
@@ -52,7 +55,7 @@ struct RunLine {
   std::vector<std::string> sets, pushes;
   std::optional<std::string> log_format, log_precision;
   std::optional<double> log_rate;
-  bool plot = false, replay = false;
+  bool plot = false, replay = false, no_log = false;
 };
 
 double processCpuSeconds() {
@@ -99,6 +102,9 @@ LogFileOptions logOptions(const RunLine& line, const Scenario& s) {
 
 int run(const RunLine& line) {
   const std::string path = onlyPositional(line.positionals, "SCENARIO.yaml");
+  if ((line.plot || line.replay) && line.no_log)
+    throw UsageError(std::string(line.plot ? "--plot" : "--replay") +
+                     " reads the log: it cannot go with --no-log");
   RunRequest request;
   request.scenario_file = path;
   request.sets = line.sets;
@@ -130,18 +136,23 @@ int run(const RunLine& line) {
   record.pushes = line.pushes;
   record.seed = s.seed;
   record.duration = s.duration;
-  record.log = log_name;
+  record.log = line.no_log ? std::string() : log_name;
   record.log_hz = s.control_hz / log_options.row_stride;
   writeRunRecord(out_dir + "/run.json", record);
   RunSummary summary;
   const double cpu_start = processCpuSeconds();
   {
-    LogFileWriter log(out_dir + "/" + log_name, loop.registry().names(), log_options);
+    std::unique_ptr<LogFileWriter> log;  // none with --no-log
+    if (!line.no_log)
+      log = std::make_unique<LogFileWriter>(out_dir + "/" + log_name, loop.registry().names(),
+                                            log_options);
     ProgressBar bar("mcid run " + s.name);
     summary = loop.run([&](double f) { bar.update(f); },
-                       [&](const LogBuffer& rows) { log.append(rows); });
+                       [&](const LogBuffer& rows) {
+                         if (log) log->append(rows);
+                       });
     bar.finish();
-    log.close();
+    if (log) log->close();
   }
   // CPU time of every thread (the loop and the log writer): the cost of the run on a shared
   // machine, where wall time also counts other processes.
@@ -169,7 +180,8 @@ int run(const RunLine& line) {
       std::cout << ")";
     }
   }
-  std::cout << "\n  " << out_dir << "/summary.json, " << out_dir << "/" << log_name
+  std::cout << "\n  " << out_dir << "/summary.json"
+            << (line.no_log ? std::string() : ", " + out_dir + "/" + log_name)
             << (line.replay ? ", " + out_dir + "/replay.html" : std::string()) << "\n";
   return summary.success() ? 0 : 1;
 }
@@ -189,6 +201,7 @@ Job declareRun(CLI::App& app) {
   addText(app, "log-precision", line->log_precision);
   addFlag(app, "plot", line->plot);
   addFlag(app, "replay", line->replay);
+  addFlag(app, "no-log", line->no_log);
   return [line] { return run(*line); };
 }
 

@@ -21,6 +21,8 @@ Job declareQp(CLI::App& app);
 Job declareBench(CLI::App& app);
 Job declareCfr(CLI::App& app);
 Job declareRun(CLI::App& app);
+Job declareReproduce(CLI::App& app);
+Job declareCampaign(CLI::App& app);
 Job declareReplay(CLI::App& app);
 Job declareClearance(CLI::App& app);
 
@@ -30,6 +32,8 @@ extern const char* const kQpUsage;
 extern const char* const kBenchUsage;
 extern const char* const kCfrUsage;
 extern const char* const kRunUsage;
+extern const char* const kReproduceUsage;
+extern const char* const kCampaignUsage;
 extern const char* const kReplayUsage;
 extern const char* const kClearanceUsage;
 

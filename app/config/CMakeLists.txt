@@ -36,8 +36,10 @@ mcid_add_config_module(control_config
   SOURCES src/controller_params_loader.cpp
   PUBLIC_DEPS mcid::model_config mcid::control)
 
+# Campaigns and the outcome table name scenarios: they sit with the scenario loader.
 mcid_add_config_module(bullet_sim_config
-  SOURCES src/plant_config_loader.cpp src/scenario_loader.cpp
+  SOURCES src/plant_config_loader.cpp src/sensors_reader.cpp src/scenario_loader.cpp
+          src/campaign_loader.cpp src/outcome_table_loader.cpp
   PUBLIC_DEPS mcid::planning_config mcid::control_config mcid::bullet_sim)
 
 add_library(mcid_config INTERFACE)

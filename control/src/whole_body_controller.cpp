@@ -164,6 +164,7 @@ void WholeBodyController::Impl::applyContactReferences() {
     s.local_cop = cr.local_cop;
     estimator_contacts[c].ratio = cr.ratio;
     estimator_contacts[c].desired_position = cr.target.pose.translation;
+    estimator_contacts[c].desired_rotation = cr.target.pose.rotation;
     if (params.estimator.anchor == ContactAnchor::kTouchdown && estimator_started)
       anchorAtTouchdown(c, cr, s);
   }

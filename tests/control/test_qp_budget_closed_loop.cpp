@@ -110,18 +110,15 @@ double metric(const RunSummary& s, const std::string& name) {
 struct BulletStand {
   Scenario scenario = config::loadScenario(sourceRoot() + "/config/scenarios/stand.yaml");
   Model model = buildModelFromUrdf(scenario.robot.urdf_path);
+  Model plant_model = plantModelFor(scenario, model);  // the robot with its model error
   std::unique_ptr<Plant> plant;
   std::unique_ptr<WholeBodyController> wbc;
   std::unique_ptr<ClosedLoop> loop;
   int backend_column = -1;
 
   explicit BulletStand(ControllerParams params, double duration = 2.0) {
-    PlantOptions options;
-    options.time_step = 1.0 / scenario.plant_hz;
-    options.seed = scenario.seed;
-    options.noise = scenario.sensor_noise;
-    options.ft_weight_compensation = scenario.ft_weight_compensation;
-    plant = std::make_unique<Plant>(model, scenario.robot, scenario.plant,
+    const PlantOptions options = plantOptionsFor(scenario);  // as mcid run builds it
+    plant = std::make_unique<Plant>(plant_model, scenario.robot, scenario.plant,
                                     buildWorld(scenario.world, scenario.seed), options);
     plant->reset(initialConfiguration(model, scenario.robot, scenario.initial_state));
     const ControllerConfig& c = scenario.controller;  // plan: hold (the soles where they start)

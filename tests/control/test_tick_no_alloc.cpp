@@ -50,12 +50,9 @@ class CountingController final : public Controller {
 TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
   const Scenario s = config::loadScenario(sourceRoot() + "/config/scenarios/flat_walk.yaml");
   const Model model = buildModelFromUrdf(s.robot.urdf_path);
-  PlantOptions options;
-  options.time_step = 1.0 / s.plant_hz;
-  options.seed = s.seed;
-  options.noise = s.sensor_noise;
-  options.ft_weight_compensation = s.ft_weight_compensation;
-  Plant plant(model, s.robot, s.plant, buildWorld(s.world, s.seed), options);
+  const PlantOptions options = plantOptionsFor(s);    // as mcid run builds it
+  const Model plant_model = plantModelFor(s, model);  // the robot with its model error
+  Plant plant(plant_model, s.robot, s.plant, buildWorld(s.world, s.seed), options);
   plant.reset(initialConfiguration(model, s.robot, s.initial_state));
   ContactPlan plan = config::loadContactPlan(s.controller.plan_file);
   CentroidalReference centroidal = optimizeComTrajectory(plan);

@@ -139,16 +139,15 @@ ScenarioRun::ScenarioRun(const RunRequest& request)
   const Model& model = *model_;
   for (const auto& push : request.pushes) s.disturbances.push_back(parsePush(push, model));
 
-  PlantOptions options;
-  options.time_step = 1.0 / s.plant_hz;
-  options.seed = s.seed;
-  options.noise = s.sensor_noise;
-  options.ft_weight_compensation = s.ft_weight_compensation;
-  options.self_collision_pairs = s.self_collision_pairs;
-  options.disturbances = s.disturbances;
+  // The plant senses as the scenario says (realistic unless `sensors: ideal`), acts with its
+  // actuation latency and simulates the robot as it is (plant.model_error, drawn from the seed);
+  // the controller knows the URDF.
+  PlantOptions options = plantOptionsFor(s);
   options.expected_surfaces = expectedSurfaces(s);
   try {  // names in the scenario are checked against the model here: say which file
-    plant_ = std::make_unique<Plant>(model, s.robot, s.plant, buildWorld(s.world, s.seed), options);
+    plant_model_ = std::make_unique<const Model>(plantModelFor(s, model));
+    plant_ = std::make_unique<Plant>(*plant_model_, s.robot, s.plant, buildWorld(s.world, s.seed),
+                                     options);
     plant_->reset(initialConfiguration(model, s.robot, s.initial_state));
     controller_ = makeController(s, model);
   } catch (const ModelError& e) {

@@ -28,6 +28,9 @@ struct FloatingBaseEstimatorParams {
   enum class YawSource { kPlan, kGyro };
   YawSource yaw_source = YawSource::kPlan;
   ContactAnchor anchor = ContactAnchor::kPlanned;
+  /// s of standing still after reset() over which the IMU's biases are averaged; 0 = trust the
+  /// IMU as it reads (the presets: see floating_base_estimator.hpp).
+  double accelerometer_calibration_time = 0.0;
 };
 
 }  // namespace mcid

@@ -1,7 +1,9 @@
 #pragma once
 // A closed-loop scenario made ready to run: the scenario file with its overrides, pushes,
-// duration and seed; the model, the plant in its world, the controller and the loop. What
-// `mcid run` and the Python bindings' mcid.run() share, so both run exactly the same thing.
+// duration and seed; the model, the plant in its world (with the scenario's sensing, actuation
+// latency and model error), the controller and the loop. What `mcid run` (and so `mcid reproduce`
+// and `mcid campaign`, which run it) and the Python bindings' mcid.run() share, so all run
+// exactly the same thing.
 //
 //   ScenarioRun run(request);                 // throws ConfigError / InputError / ModelError
 //   RunSummary s = run.loop().run(progress, [&](const LogBuffer& rows) { ... });
@@ -43,7 +45,8 @@ class ScenarioRun {
 
  private:
   Scenario scenario_;
-  std::unique_ptr<const Model> model_;
+  std::unique_ptr<const Model> model_;        ///< the controller's (the URDF's)
+  std::unique_ptr<const Model> plant_model_;  ///< the plant's: model_ with the model error
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<ClosedLoop> loop_;
