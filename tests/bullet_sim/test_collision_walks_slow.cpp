@@ -130,7 +130,9 @@ double maxComDivergence(const ScenarioRun& a, const ScenarioRun& b) {
 // scaffold, where the arm–guardrail impacts amplify it, and stays below 30 µm over the same 9 s
 // of the flat walk (measured: 15 cm by 9 s; 26 µm).
 TEST(CollisionWalksSlow, TheScaffoldWalkAmplifiesATinyPerturbationTheFlatWalkDoesNot) {
-  const std::string nine = "--duration 9 ";
+  // On the ideal plant: the test measures the dynamics' sensitivity, and realistic sensing's
+  // noise (seeded, but fed through a turned robot) separates even the flat walks by 0.7 mm.
+  const std::string nine = "--duration 9 " + kIdealPlant + " ";
   const std::string tilt = "--set initial_state.yaw_deg=0.001";
   const ScenarioRun scaffold = runScenario("scaffold_walk.yaml", "chaos_s0", nine);
   const ScenarioRun scaffold_tilted = runScenario("scaffold_walk.yaml", "chaos_s1", nine + tilt);
