@@ -8,7 +8,10 @@ set -euo pipefail
 dir=build-sanitize
 extra=()
 if command -v ccache >/dev/null; then extra+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+# -Wno-maybe-uninitialized: under -fsanitize at -O1 GCC 12 reports false positives inside
+# libstdc++ (std::regex's std::function state, seen in tests/model/mujoco_oracle.cpp); the
+# Release -Werror stage keeps the warning.
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g -Wno-maybe-uninitialized" \
       -DMCID_SANITIZE=address,undefined -DMCID_WERROR=ON -DMCID_BUILD_BENCHMARKS=OFF \
       "${extra[@]}" >/dev/null
 cmake --build "$dir" -j"$MCID_JOBS"
