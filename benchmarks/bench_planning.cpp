@@ -48,7 +48,7 @@ void timed(benchmark::State& state, Body&& body) {
   state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
 }
 
-FeasibleRegionSettings regionSettings(LpBackend backend, EdgeOrder order = EdgeOrder::automatic) {
+FeasibleRegionSettings regionSettings(LpBackend backend, EdgeOrder order = EdgeOrder::kAutomatic) {
   FeasibleRegionSettings settings;
   settings.lp_backend = backend;
   settings.edge_order = order;
@@ -70,27 +70,27 @@ void BM_FeasibleRegion(benchmark::State& state, const std::string& stance_file, 
 }
 // Each region with mcid's dense simplex (the default) and with GLPK, in the same run: report the
 // ratio of the two.
-BENCHMARK_CAPTURE(BM_FeasibleRegion, two_feet, "two_feet", LpBackend::dense_simplex)
+BENCHMARK_CAPTURE(BM_FeasibleRegion, two_feet, "two_feet", LpBackend::kDenseSimplex)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, two_feet_glpk, "two_feet", LpBackend::glpk)
+BENCHMARK_CAPTURE(BM_FeasibleRegion, two_feet_glpk, "two_feet", LpBackend::kGlpk)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, staggered_feet, "staggered_feet", LpBackend::dense_simplex)
+BENCHMARK_CAPTURE(BM_FeasibleRegion, staggered_feet, "staggered_feet", LpBackend::kDenseSimplex)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, staggered_feet_glpk, "staggered_feet", LpBackend::glpk)
+BENCHMARK_CAPTURE(BM_FeasibleRegion, staggered_feet_glpk, "staggered_feet", LpBackend::kGlpk)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts, "four_contacts", LpBackend::dense_simplex)
+BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts, "four_contacts", LpBackend::kDenseSimplex)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts_glpk, "four_contacts", LpBackend::glpk)
+BENCHMARK_CAPTURE(BM_FeasibleRegion, four_contacts_glpk, "four_contacts", LpBackend::kGlpk)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegion,
                   four_contacts_capped,
                   "four_contacts_capped",
-                  LpBackend::dense_simplex)
+                  LpBackend::kDenseSimplex)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegion,
                   four_contacts_capped_glpk,
                   "four_contacts_capped",
-                  LpBackend::glpk)
+                  LpBackend::kGlpk)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_FeasibleRegionTorqueLimited(benchmark::State& state, LpBackend backend, EdgeOrder order) {
@@ -114,23 +114,23 @@ void BM_FeasibleRegionTorqueLimited(benchmark::State& state, LpBackend backend, 
 // configuration before the dense simplex (GLPK, largest uncertainty first): the README's ratio.
 BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
                   dense_simplex,
-                  LpBackend::dense_simplex,
-                  EdgeOrder::automatic)
+                  LpBackend::kDenseSimplex,
+                  EdgeOrder::kAutomatic)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
                   glpk_sweep,
-                  LpBackend::glpk,
-                  EdgeOrder::angular_sweep)
+                  LpBackend::kGlpk,
+                  EdgeOrder::kAngularSweep)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
                   glpk_largest_uncertainty,
-                  LpBackend::glpk,
-                  EdgeOrder::largest_uncertainty)
+                  LpBackend::kGlpk,
+                  EdgeOrder::kLargestUncertainty)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FeasibleRegionTorqueLimited,
                   dense_simplex_largest_uncertainty,
-                  LpBackend::dense_simplex,
-                  EdgeOrder::largest_uncertainty)
+                  LpBackend::kDenseSimplex,
+                  EdgeOrder::kLargestUncertainty)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ComTrajectory(benchmark::State& state, const std::string& plan_file) {

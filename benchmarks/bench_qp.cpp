@@ -69,16 +69,16 @@ void solveSequence(benchmark::State& state, mcid::WarmStart warm) {
 }
 
 void BM_ActiveSetWarm(benchmark::State& s) {
-  solveSequence<mcid::ActiveSetSolver>(s, mcid::WarmStart::from_previous);
+  solveSequence<mcid::ActiveSetSolver>(s, mcid::WarmStart::kFromPrevious);
 }
 void BM_ActiveSetCold(benchmark::State& s) {
-  solveSequence<mcid::ActiveSetSolver>(s, mcid::WarmStart::none);
+  solveSequence<mcid::ActiveSetSolver>(s, mcid::WarmStart::kNone);
 }
 void BM_IpoptWarm(benchmark::State& s) {
-  solveSequence<mcid::IpoptSolver>(s, mcid::WarmStart::from_previous);
+  solveSequence<mcid::IpoptSolver>(s, mcid::WarmStart::kFromPrevious);
 }
 void BM_IpoptCold(benchmark::State& s) {
-  solveSequence<mcid::IpoptSolver>(s, mcid::WarmStart::none);
+  solveSequence<mcid::IpoptSolver>(s, mcid::WarmStart::kNone);
 }
 
 /// The dense floor: one LLT of H.
@@ -111,10 +111,10 @@ void BM_ActiveSetKnownActiveSet(benchmark::State& state) {
   std::vector<double> us, cpu_us;
   for (auto _ : state) {
     seq.advance();
-    solver.solve(seq.qp(), mcid::WarmStart::from_previous);
+    solver.solve(seq.qp(), mcid::WarmStart::kFromPrevious);
     const double c0 = threadCpuUs();
     const auto t0 = Clock::now();
-    const mcid::QpResult& r = solver.solve(seq.qp(), mcid::WarmStart::from_previous);
+    const mcid::QpResult& r = solver.solve(seq.qp(), mcid::WarmStart::kFromPrevious);
     const auto t1 = Clock::now();
     cpu_us.push_back(threadCpuUs() - c0);
     benchmark::DoNotOptimize(r.x.data());

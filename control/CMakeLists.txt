@@ -1,7 +1,6 @@
 mcid_add_module(control
   SOURCES
     src/log_registry.cpp
-    src/tick_status.cpp
     src/measurement_check.cpp
     src/safe_command.cpp
     src/tilt_observer.cpp

@@ -21,7 +21,7 @@ int main() {
   for (const char* name : {"active-set", "ipopt"}) {
     const auto solver = mcid::makeQpSolver(name);
     solver->setup(mcid::QpStructure::dense(3, 1, 0), mcid::QpSettings{});
-    const mcid::QpResult& r = solver->solve(qp, mcid::WarmStart::none);
+    const mcid::QpResult& r = solver->solve(qp, mcid::WarmStart::kNone);
     std::cout << name << ": " << mcid::toString(r.status) << ", x = " << r.x.transpose()
               << ", objective " << r.objective << ", " << r.iterations << " iterations, KKT "
               << r.kkt.primal << " / " << r.kkt.dual << "\n";

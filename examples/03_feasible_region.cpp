@@ -24,5 +24,5 @@ int main(int argc, char** argv) {
   const bool feasible = mcid::isStaticallyFeasible(stance, centroid);
   std::cout << "CoM above " << centroid.transpose() << ": "
             << (feasible ? "can stand still" : "cannot stand still") << "\n";
-  return region.status == mcid::RegionStatus::ok && feasible ? 0 : 1;
+  return region.status == mcid::RegionStatus::kOk && feasible ? 0 : 1;
 }

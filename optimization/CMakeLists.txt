@@ -3,7 +3,6 @@ mcid_add_module(optimization
     src/dense_qp.cpp
     src/kkt.cpp
     src/qp_input_check.cpp
-    src/qp_result.cpp
     src/qp_pattern.cpp
     src/qp_problem.cpp
     src/active_set_solver.cpp

@@ -78,8 +78,15 @@ add_test(NAME no_robot_names_in_libraries
          COMMAND Python3::Interpreter ${mcid_robot_names_check} ${PROJECT_SOURCE_DIR})
 add_test(NAME no_robot_names_self_test
          COMMAND Python3::Interpreter ${mcid_robot_names_check} ${PROJECT_SOURCE_DIR} --self-test)
+# One enumerator style and one toString (issue 15.4): kCamelCase enumerators, a MCID_ENUM_NAMES table.
+set(mcid_enums_check ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_enums.py)
+add_test(NAME enums_kcamelcase_with_names
+         COMMAND Python3::Interpreter ${mcid_enums_check} ${PROJECT_SOURCE_DIR})
+add_test(NAME enums_self_test
+         COMMAND Python3::Interpreter ${mcid_enums_check} ${PROJECT_SOURCE_DIR} --self-test)
 set_tests_properties(layering layering_self_test no_robot_names_in_libraries
-                     no_robot_names_self_test PROPERTIES LABELS unit TIMEOUT 120)
+                     no_robot_names_self_test enums_kcamelcase_with_names enums_self_test
+                     PROPERTIES LABELS unit TIMEOUT 120)
 
 # find_package(mcid) from a downstream project against the install tree.
 add_test(NAME downstream_find_package

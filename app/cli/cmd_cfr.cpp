@@ -95,7 +95,7 @@ Json polygonJson(const ContactSurface& s) {
 }
 
 bool regionOk(const FeasibleRegion& r) {
-  return r.status == RegionStatus::ok || r.status == RegionStatus::degenerate;
+  return r.status == RegionStatus::kOk || r.status == RegionStatus::kDegenerate;
 }
 
 // Runs the plot script on the JSON file; returns its exit status.

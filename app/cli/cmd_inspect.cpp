@@ -45,17 +45,17 @@ double modelHeight(const Model& model, const std::string& urdf_path) {
       const Eigen::Vector3d row = X.rotation.row(2).transpose().cwiseAbs();  // |z of each axis|
       double half = 0.0;
       switch (s.kind) {
-        case CollisionShape::Kind::Box:
+        case CollisionShape::Kind::kBox:
           half = 0.5 * row.dot(s.box_size);
           break;
-        case CollisionShape::Kind::Cylinder:
+        case CollisionShape::Kind::kCylinder:
           half = 0.5 * s.length * row.z() +
                  s.radius * std::sqrt(std::max(0.0, 1.0 - row.z() * row.z()));
           break;
-        case CollisionShape::Kind::Sphere:
+        case CollisionShape::Kind::kSphere:
           half = s.radius;
           break;
-        case CollisionShape::Kind::Mesh:
+        case CollisionShape::Kind::kMesh:
           for (const Eigen::Vector3d& p : meshCollisionPoints(s, urdf_path, {})) {
             lo = std::min(lo, X.apply(p).z());
             hi = std::max(hi, X.apply(p).z());
@@ -105,7 +105,7 @@ void printJson(const Model& model, const std::string& path, double height) {
     const Joint& jt = model.joint(k);
     const Body& body = model.body(k + 1);
     j["joints"].push_back({{"name", jt.name},
-                           {"type", jt.continuous ? "continuous" : jointTypeName(jt.type)},
+                           {"type", jt.continuous ? "continuous" : toString(jt.type)},
                            {"q_index", jt.q_index},
                            {"v_index", jt.v_index},
                            {"axis", vec(jt.axis)},
@@ -180,7 +180,7 @@ void printText(const Model& model, const std::string& path, double height) {
                  case 1:
                    return j.name;
                  case 2:
-                   return j.continuous ? "continuous" : jointTypeName(j.type);
+                   return j.continuous ? "continuous" : toString(j.type);
                  case 3:
                    return std::to_string(j.q_index);
                  case 4:

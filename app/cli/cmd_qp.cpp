@@ -198,7 +198,7 @@ int runGenerate(const QpLine& line) {
   ControllerQpOptions options;
   const std::string tasks = line.tasks.value_or("table2");
   if (tasks == "random-sparse")
-    options.tasks = ControllerQpTasks::random_sparse;
+    options.tasks = ControllerQpTasks::kRandomSparse;
   else if (tasks != "table2")
     throw UsageError("--tasks: expected table2 or random-sparse, got '" + tasks + "'");
   options.contacts = static_cast<int>(line.contacts.value_or(2));
@@ -241,7 +241,7 @@ int runSolve(const QpLine& line) {
   const DenseQp qp = loadQp(line.positionals[1]);
   auto solver = makeQpSolver(solver_name);
   solver->setup(QpStructure::of(qp), QpSettings{});
-  const QpResult& r = solver->solve(qp, WarmStart::none);
+  const QpResult& r = solver->solve(qp, WarmStart::kNone);
   json out;
   out["status"] = std::string(toString(r.status));
   out["x"] = toJson(r.x);

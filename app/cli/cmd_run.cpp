@@ -78,7 +78,7 @@ LogFileOptions logOptions(const RunLine& line, const Scenario& s) {
     if (*line.log_precision != "single" && *line.log_precision != "double")
       throw UsageError("--log-precision: expected single or double, got '" + *line.log_precision +
                        "'");
-    if (options.format == LogFormat::Csv)
+    if (options.format == LogFormat::kCsv)
       throw UsageError("--log-precision applies to the h5 log (the CSV keeps every double)");
     options.double_precision = *line.log_precision == "double";
   }

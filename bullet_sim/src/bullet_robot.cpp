@@ -118,7 +118,7 @@ std::vector<std::pair<int, int>> BulletRobot::validate(
   for (const Body& body : model.bodies()) {
     if (&body != &model.body(0))
       MCID_THROW_UNLESS(
-          body.joint.type == JointType::Revolute || body.joint.type == JointType::Prismatic,
+          body.joint.type == JointType::kRevolute || body.joint.type == JointType::kPrismatic,
           ModelError, "plant: joint '", body.joint.name,
           "': only revolute and prismatic joints are supported");
   }
@@ -158,7 +158,7 @@ BulletRobot::BulletRobot(
   std::vector<std::vector<std::unique_ptr<btCollisionShape>>> hulls(model.bodies().size());
   for (BodyIndex b = 0; b < model.bodyCount(); ++b)
     for (const CollisionShape& s : model.body(b).collisions)
-      hulls[b].push_back(s.kind == CollisionShape::Kind::Mesh
+      hulls[b].push_back(s.kind == CollisionShape::Kind::kMesh
                              ? convexHull(meshCollisionPoints(s, robot.urdf_path, robot.meshes), s)
                              : nullptr);
   const int n = model.bodyCount();
@@ -184,7 +184,7 @@ BulletRobot::BulletRobot(
     const Eigen::Vector3d pivot_to_com = R_BL_[b].transpose() * c_B_[b];
     const Eigen::Vector3d axis = R_BL_[b].transpose() * body.joint.axis;
     const int link = b - 1;
-    if (body.joint.type == JointType::Revolute) {
+    if (body.joint.type == JointType::kRevolute) {
       body_->setupRevolute(link, body.inertia.mass, bt(moments[b]), p - 1, toBt(rot_parent_to_this),
                            bt(axis), bt(parent_com_to_pivot), bt(pivot_to_com), true);
     } else {  // prismatic (validate() rejected the rest)
@@ -245,16 +245,16 @@ void BulletRobot::addCollider(BodyIndex b,
     const CollisionShape& s = body.collisions[k];
     std::unique_ptr<btCollisionShape> shape;
     switch (s.kind) {
-      case CollisionShape::Kind::Box:
+      case CollisionShape::Kind::kBox:
         shape = std::make_unique<btBoxShape>(bt(0.5 * s.box_size));
         break;
-      case CollisionShape::Kind::Cylinder:
+      case CollisionShape::Kind::kCylinder:
         shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
         break;
-      case CollisionShape::Kind::Sphere:
+      case CollisionShape::Kind::kSphere:
         shape = std::make_unique<btSphereShape>(s.radius);
         break;
-      case CollisionShape::Kind::Mesh:
+      case CollisionShape::Kind::kMesh:
         shape = std::move(hulls[k]);
         break;
     }

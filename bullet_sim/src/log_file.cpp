@@ -23,11 +23,11 @@ namespace {
 constexpr std::size_t kMaxQueued = 4;
 }
 
-const char* logFileExtension(LogFormat format) { return format == LogFormat::Csv ? "csv" : "h5"; }
+const char* logFileExtension(LogFormat format) { return format == LogFormat::kCsv ? "csv" : "h5"; }
 
 LogFormat parseLogFormat(const std::string& text, const std::string& what) {
-  if (text == "h5" || text == "hdf5") return LogFormat::Hdf5;
-  if (text == "csv") return LogFormat::Csv;
+  if (text == "h5" || text == "hdf5") return LogFormat::kHdf5;
+  if (text == "csv") return LogFormat::kCsv;
   throw InputError(what + ": expected h5 or csv, got '" + text + "'");
 }
 
@@ -101,8 +101,8 @@ LogFileWriter::LogFileWriter(const std::string& path,
   impl_->path = path;
   impl_->columns = static_cast<int>(names.size());
   impl_->stride = options.row_stride;
-  impl_->sink = options.format == LogFormat::Csv ? detail::makeCsvSink(path, names)
-                                                 : detail::makeHdf5Sink(path, names, options);
+  impl_->sink = options.format == LogFormat::kCsv ? detail::makeCsvSink(path, names)
+                                                  : detail::makeHdf5Sink(path, names, options);
   impl_->thread = std::thread([impl = impl_.get()] { impl->run(); });
 }
 

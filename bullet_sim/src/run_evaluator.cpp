@@ -67,7 +67,7 @@ void RunEvaluator::observe(const double* row, const TickStatus& status) {
   }
   if (!status.ok()) ++safe_ticks_;
   if (status.qp_fallback) ++qp_fallbacks_;
-  if (status.qp_fallback && status.qp_status == QpStatus::solved) ++qp_fallback_answers_;
+  if (status.qp_fallback && status.qp_status == QpStatus::kSolved) ++qp_fallback_answers_;
   if (status.deadline_miss) ++deadline_misses_;
   if (!status.qp_attempted) return;  // the controller's signals are those of an earlier tick
   ++controlled_ticks_;

@@ -157,15 +157,15 @@ WorldGeometry buildWorld(const WorldConfig& config, std::uint64_t seed) {
                     config.obstacle_friction);
   addFloor(config, w);
   switch (config.kind) {
-    case WorldKind::Flat:
+    case WorldKind::kFlat:
       break;
-    case WorldKind::Scaffold:
+    case WorldKind::kScaffold:
       addScaffold(config, w);
       break;
-    case WorldKind::Uneven:
+    case WorldKind::kUneven:
       addUneven(config, seed, w);
       break;
-    case WorldKind::Guardrail:
+    case WorldKind::kGuardrail:
       addGuardrail(config, w);
       break;
   }

@@ -60,7 +60,7 @@ JointHoldController::JointHoldController(const Model& model,
 void JointHoldController::start(const RobotMeasurements& measurements) {
   MCID_CHECK_SIZE("hold controller: joint_position", measurements.joint_position.size(),
                   model_.jointCount());
-  if (target_kind_ == JointHoldParams::Target::Start) {
+  if (target_kind_ == JointHoldParams::Target::kStart) {
     target_ = measurements.joint_position;
     for (const auto& [joint, angle] : posture_overrides_) target_[joint] = angle;
   }

@@ -138,7 +138,7 @@ Eigen::Ref<Eigen::VectorXd> QpFormulation::selfCollisionLower() {
 
 const QpResult& QpFormulation::solve() {
   problem_.form(qp_);
-  result_ = &solver_->solve(qp_, warm_ ? WarmStart::from_previous : WarmStart::none);
+  result_ = &solver_->solve(qp_, warm_ ? WarmStart::kFromPrevious : WarmStart::kNone);
   if (result_->solved()) {
     warm_ = true;
     x_ = result_->x;

@@ -19,16 +19,16 @@ Capsule fitCapsule(const Model& model,
   for (const CollisionShape& s : b.collisions) {
     Eigen::Vector3d half = Eigen::Vector3d::Zero();
     switch (s.kind) {
-      case CollisionShape::Kind::Box:
+      case CollisionShape::Kind::kBox:
         half = 0.5 * s.box_size;
         break;
-      case CollisionShape::Kind::Cylinder:
+      case CollisionShape::Kind::kCylinder:
         half << s.radius, s.radius, 0.5 * s.length;
         break;
-      case CollisionShape::Kind::Sphere:
+      case CollisionShape::Kind::kSphere:
         half.setConstant(s.radius);
         break;
-      case CollisionShape::Kind::Mesh:
+      case CollisionShape::Kind::kMesh:
         for (const Eigen::Vector3d& p : meshCollisionPoints(s, urdf_path, meshes)) {
           lo = lo.cwiseMin(s.placement.apply(p));
           hi = hi.cwiseMax(s.placement.apply(p));

@@ -321,8 +321,8 @@ void WholeBodyController::start(const RobotMeasurements& m) {
   Impl& s = *impl_;
   const MeasurementFault fault = s.check.check(m);
   MCID_THROW_UNLESS(fault == MeasurementFault::kNone, InputError,
-                    "controller start: first measurements rejected (", measurementFaultName(fault),
-                    ", index ", s.check.culprit(), ")");
+                    "controller start: first measurements rejected (", toString(fault), ", index ",
+                    s.check.culprit(), ")");
   s.check.reset();  // the first update may carry the same time stamp
   s.follower.reset(0.0);
   s.estimate(m, 0.0, true);
@@ -415,7 +415,7 @@ TickStatus WholeBodyController::update(const RobotMeasurements& m,
   if (!result.solved()) {
     // The defined safe command for every status but `solved`; the budget running out is its own
     // reason (and a deadline miss).
-    s.sendSafe(result.status == QpStatus::time_limit ? SafetyReason::kQpTimeLimit
+    s.sendSafe(result.status == QpStatus::kTimeLimit ? SafetyReason::kQpTimeLimit
                                                      : SafetyReason::kQpFailed,
                m, dt, tau);
   } else {
@@ -438,7 +438,7 @@ TickStatus WholeBodyController::update(const RobotMeasurements& m,
               microseconds(t3, t4), microseconds(t4, t5), microseconds(t0, t5)};
   st.tick_us = s.timing.total;
   st.deadline_miss =
-      result.status == QpStatus::time_limit || st.tick_us > 1e6 * s.params.control_period;
+      result.status == QpStatus::kTimeLimit || st.tick_us > 1e6 * s.params.control_period;
   s.log_tick_us = st.tick_us;
   s.log_deadline_miss = st.deadline_miss ? 1.0 : 0.0;
   return st;

@@ -121,16 +121,16 @@ SlabExtent collisionExtentInSlab(const Model& model,
     for (const CollisionShape& s : model.body(b).collisions) {
       const Transform X = X_WB * s.placement;
       switch (s.kind) {
-        case CollisionShape::Kind::Box:
+        case CollisionShape::Kind::kBox:
           addBox(X, 0.5 * s.box_size, z_min, z_max, direction, b, out);
           break;
-        case CollisionShape::Kind::Cylinder:
+        case CollisionShape::Kind::kCylinder:
           addCylinder(X, s.radius, s.length, z_min, z_max, direction, b, out);
           break;
-        case CollisionShape::Kind::Sphere:
+        case CollisionShape::Kind::kSphere:
           addSphere(X.translation, s.radius, z_min, z_max, direction, b, out);
           break;
-        case CollisionShape::Kind::Mesh:
+        case CollisionShape::Kind::kMesh:
           ++out.skipped_meshes;
           break;
       }

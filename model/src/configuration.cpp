@@ -95,7 +95,7 @@ Eigen::VectorXd randomConfiguration(const Model& model, std::mt19937& rng, doubl
     const Joint& joint = model.joint(j);
     double lo = joint.lower, hi = joint.upper;
     if (!std::isfinite(lo) || !std::isfinite(hi)) {
-      const double range = joint.type == JointType::Revolute ? std::numbers::pi : 1.0;
+      const double range = joint.type == JointType::kRevolute ? std::numbers::pi : 1.0;
       lo = std::isfinite(lo) ? lo : -range;
       hi = std::isfinite(hi) ? hi : range;
       if (lo > hi) std::swap(lo, hi);

@@ -20,10 +20,10 @@ void positionPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::
     const Joint& joint = body.joint;
     Transform& X_WB = data.body_pose[b];
     switch (joint.type) {
-      case JointType::Fixed:
+      case JointType::kFixed:
         X_WB = Transform::identity();
         break;
-      case JointType::Free: {
+      case JointType::kFree: {
         const Eigen::Vector3d p = q.segment<3>(joint.q_index);
         const Eigen::Quaterniond quat(q[joint.q_index + 6], q[joint.q_index + 3],
                                       q[joint.q_index + 4], q[joint.q_index + 5]);
@@ -35,7 +35,7 @@ void positionPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::
         S.topRightCorner<3, 3>() = skew(p);
         break;
       }
-      case JointType::Revolute: {
+      case JointType::kRevolute: {
         const Transform& X_WP = data.body_pose[body.parent];
         const Eigen::Matrix3d R_WJ = X_WP.rotation * joint.placement.rotation;
         X_WB.translation = X_WP.apply(joint.placement.translation);
@@ -44,7 +44,7 @@ void positionPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::
         data.S.col(joint.v_index) << X_WB.translation.cross(axis), axis;
         break;
       }
-      case JointType::Prismatic: {
+      case JointType::kPrismatic: {
         const Transform& X_WP = data.body_pose[body.parent];
         X_WB.rotation = X_WP.rotation * joint.placement.rotation;
         const Eigen::Vector3d axis = X_WB.rotation * joint.axis;
@@ -82,11 +82,11 @@ void forwardKinematics(const Model& model,
     Vector6d& V = data.body_velocity[b];
     Vector6d& a = data.body_bias_acceleration[b];
     switch (joint.type) {
-      case JointType::Fixed:
+      case JointType::kFixed:
         V.setZero();
         a.setZero();
         break;
-      case JointType::Free: {
+      case JointType::kFree: {
         const int i = joint.v_index;
         const Eigen::Vector3d v_B = v.segment<3>(i), w = v.segment<3>(i + 3);
         V << v_B + data.body_pose[b].translation.cross(w), w;
@@ -97,8 +97,8 @@ void forwardKinematics(const Model& model,
         a << v_B.cross(w), Eigen::Vector3d::Zero();
         break;
       }
-      case JointType::Revolute:
-      case JointType::Prismatic: {
+      case JointType::kRevolute:
+      case JointType::kPrismatic: {
         const int i = joint.v_index;
         const auto S = data.S.col(i);
         V = data.body_velocity[body.parent] + S * v[i];

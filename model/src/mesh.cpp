@@ -459,7 +459,7 @@ std::string resolveMeshPath(const std::string& uri,
 std::vector<Eigen::Vector3d> meshCollisionPoints(const CollisionShape& shape,
                                                  const std::string& urdf_path,
                                                  const MeshSources& sources) {
-  MCID_THROW_UNLESS(shape.kind == CollisionShape::Kind::Mesh, ModelError, "link '", shape.link,
+  MCID_THROW_UNLESS(shape.kind == CollisionShape::Kind::kMesh, ModelError, "link '", shape.link,
                     "': not a mesh collision shape");
   std::vector<Eigen::Vector3d> points;
   const std::string context = "link '" + shape.link + "': collision ";

@@ -7,20 +7,6 @@
 
 namespace mcid {
 
-const char* jointTypeName(JointType type) {
-  switch (type) {
-    case JointType::Fixed:
-      return "fixed";
-    case JointType::Free:
-      return "free";
-    case JointType::Revolute:
-      return "revolute";
-    case JointType::Prismatic:
-      return "prismatic";
-  }
-  return "?";
-}
-
 namespace {
 
 int lookup(const std::unordered_map<std::string, int>& map,
@@ -75,16 +61,16 @@ Model::Model(std::string name,
     if (i == 0) {
       MCID_THROW_UNLESS(b.parent == -1, ModelError, "model '", name_, "': root body '", b.name,
                         "' must have parent -1");
-      MCID_THROW_UNLESS(j.type == JointType::Free || j.type == JointType::Fixed, ModelError,
+      MCID_THROW_UNLESS(j.type == JointType::kFree || j.type == JointType::kFixed, ModelError,
                         "model '", name_, "': root body '", b.name,
-                        "' needs a free or fixed joint, got ", jointTypeName(j.type));
+                        "' needs a free or fixed joint, got ", toString(j.type));
     } else {
       MCID_THROW_UNLESS(b.parent >= 0 && b.parent < i, ModelError, "model '", name_, "': body '",
                         b.name, "' (", i, ") has parent ", b.parent,
                         ", expected a body listed before it");
-      MCID_THROW_UNLESS(j.type == JointType::Revolute || j.type == JointType::Prismatic, ModelError,
-                        "model '", name_, "': joint '", j.name,
-                        "' must be revolute or prismatic, got ", jointTypeName(j.type));
+      MCID_THROW_UNLESS(j.type == JointType::kRevolute || j.type == JointType::kPrismatic,
+                        ModelError, "model '", name_, "': joint '", j.name,
+                        "' must be revolute or prismatic, got ", toString(j.type));
       const double axis_norm = j.axis.norm();
       MCID_THROW_UNLESS(std::isfinite(axis_norm) && axis_norm > 1e-9, ModelError, "model '", name_,
                         "': joint '", j.name, "' has a zero or non-finite axis");

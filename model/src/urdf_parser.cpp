@@ -86,7 +86,7 @@ class ModelBuilder {
     Body base;
     base.name = root->name;
     base.joint.name = "root_joint";
-    base.joint.type = options_.floating_base ? JointType::Free : JointType::Fixed;
+    base.joint.type = options_.floating_base ? JointType::kFree : JointType::kFixed;
     bodies_.push_back(std::move(base));
     visitLink(*root, 0, Transform::identity());
     checkBodyMass(0, "the root link");
@@ -140,14 +140,14 @@ class ModelBuilder {
     j.placement = placement;
     switch (uj.type) {
       case urdf::Joint::REVOLUTE:
-        j.type = JointType::Revolute;
+        j.type = JointType::kRevolute;
         break;
       case urdf::Joint::CONTINUOUS:
-        j.type = JointType::Revolute;
+        j.type = JointType::kRevolute;
         j.continuous = true;
         break;
       case urdf::Joint::PRISMATIC:
-        j.type = JointType::Prismatic;
+        j.type = JointType::kPrismatic;
         break;
       default:
         fail(element, std::string("joint type '") + urdfJointTypeName(uj.type) +
@@ -246,14 +246,14 @@ class ModelBuilder {
       switch (g.type) {
         case urdf::Geometry::BOX: {
           const auto& box = static_cast<const urdf::Box&>(g);
-          shape.kind = CollisionShape::Kind::Box;
+          shape.kind = CollisionShape::Kind::kBox;
           shape.box_size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
           valid = shape.box_size.allFinite() && shape.box_size.minCoeff() >= 0.0;
           break;
         }
         case urdf::Geometry::CYLINDER: {
           const auto& cyl = static_cast<const urdf::Cylinder&>(g);
-          shape.kind = CollisionShape::Kind::Cylinder;
+          shape.kind = CollisionShape::Kind::kCylinder;
           shape.radius = cyl.radius;
           shape.length = cyl.length;
           valid = std::isfinite(cyl.radius) && std::isfinite(cyl.length) && cyl.radius >= 0.0 &&
@@ -262,14 +262,14 @@ class ModelBuilder {
         }
         case urdf::Geometry::SPHERE: {
           const auto& sphere = static_cast<const urdf::Sphere&>(g);
-          shape.kind = CollisionShape::Kind::Sphere;
+          shape.kind = CollisionShape::Kind::kSphere;
           shape.radius = sphere.radius;
           valid = std::isfinite(sphere.radius) && sphere.radius >= 0.0;
           break;
         }
         case urdf::Geometry::MESH: {
           const auto& mesh = static_cast<const urdf::Mesh&>(g);
-          shape.kind = CollisionShape::Kind::Mesh;
+          shape.kind = CollisionShape::Kind::kMesh;
           shape.mesh_file = mesh.filename;
           shape.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
           valid = shape.mesh_scale.allFinite();

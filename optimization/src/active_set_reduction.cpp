@@ -182,12 +182,12 @@ void ActiveSetSolver::Workspace::clearPins() {
 void ActiveSetSolver::Workspace::finalize(const DenseQp& qp, Clock::time_point start) {
   result.objective = qp.objective(result.x);
   if (settings.compute_kkt) result.kkt = computeKktResiduals(qp, result);
-  if (result.status == QpStatus::solved && !result.x.allFinite()) {
-    result.status = QpStatus::numerical_error;
+  if (result.status == QpStatus::kSolved && !result.x.allFinite()) {
+    result.status = QpStatus::kNumericalError;
     detail::setQpMessage(result, "non-finite solution");
   }
   rememberActiveSet();
-  have_prev = result.status == QpStatus::solved;
+  have_prev = result.status == QpStatus::kSolved;
   result.solve_us = elapsedUs(start);
 }
 

@@ -62,8 +62,8 @@ bool ActiveSetSolver::Workspace::mostViolated(Index& best_c, int& best_s, double
 
 const QpResult& ActiveSetSolver::Workspace::run(const DenseQp& qp, WarmStart warm) {
   const auto start = Clock::now();
-  result.status = QpStatus::solved;
-  result.backend = QpBackend::active_set;
+  result.status = QpStatus::kSolved;
+  result.backend = QpBackend::kActiveSet;
   result.message[0] = '\0';
   result.iterations = 0;
   result.kkt = KktResiduals{};
@@ -71,11 +71,11 @@ const QpResult& ActiveSetSolver::Workspace::run(const DenseQp& qp, WarmStart war
   nf = 0;
   if (!detail::qpSizesMatch(qp, N, Me, Mi, Mls, result) ||
       (settings.check_input && !detail::qpValuesUsable(qp, result))) {
-    result.status = QpStatus::invalid_input;
+    result.status = QpStatus::kInvalidInput;
     result.solve_us = elapsedUs(start);
     return result;
   }
-  const bool use_warm = warm == WarmStart::from_previous && have_prev;
+  const bool use_warm = warm == WarmStart::kFromPrevious && have_prev;
   clearPins();
   if (use_warm) {
     for (Index k = 0; k < prev_q; ++k) {
@@ -92,18 +92,18 @@ const QpResult& ActiveSetSolver::Workspace::run(const DenseQp& qp, WarmStart war
   // to pass, so the loop ends; with no pins left it is a plain dual active-set solve.
   for (;;) {
     solveReduced(qp, use_warm, start);
-    if (result.status == QpStatus::solved) {
+    if (result.status == QpStatus::kSolved) {
       assembleResult(qp);
       if (num_pinned == 0 || releaseWrongPins(qp) == 0) break;
       ++result.iterations;
       rememberActiveSet();  // the next pass starts from this pass's active set
       continue;
     }
-    if ((result.status == QpStatus::infeasible || result.status == QpStatus::numerical_error) &&
+    if ((result.status == QpStatus::kInfeasible || result.status == QpStatus::kNumericalError) &&
         num_pinned > 0) {
       // The pins may be what makes it infeasible: solve again without them.
       clearPins();
-      result.status = QpStatus::solved;
+      result.status = QpStatus::kSolved;
       result.message[0] = '\0';
       continue;
     }
@@ -125,7 +125,7 @@ void ActiveSetSolver::Workspace::solveReduced(const DenseQp& qp,
     return;
   }
   if (!factorize()) {
-    result.status = QpStatus::numerical_error;
+    result.status = QpStatus::kNumericalError;
     detail::setQpMessage(result, "H is not positive definite on the %ld free variables",
                          static_cast<long>(nf));
     x.head(nf).setZero();
@@ -166,14 +166,14 @@ void ActiveSetSolver::Workspace::solveReduced(const DenseQp& qp,
     ++result.iterations;
   }
   mainLoop(start);
-  if (result.status == QpStatus::solved) solveEqualityQp();  // polish x and λ
+  if (result.status == QpStatus::kSolved) solveEqualityQp();  // polish x and λ
 }
 
 void ActiveSetSolver::Workspace::solveAllFixed(const DenseQp& qp) {
   const double tol = settings.primal_tolerance;
   for (Index i = 0; i < Me; ++i)
     if (std::abs(beq[i]) > tol * (1.0 + std::abs(qp.b_eq[i]))) {
-      result.status = QpStatus::infeasible;
+      result.status = QpStatus::kInfeasible;
       detail::setQpMessage(result, "equality row %ld cannot hold with every variable fixed",
                            static_cast<long>(i));
     }
@@ -181,7 +181,7 @@ void ActiveSetSolver::Workspace::solveAllFixed(const DenseQp& qp) {
     const bool low = std::isfinite(lo[i]) && lo[i] > tol * (1.0 + std::abs(qp.lb_A[i]));
     const bool high = std::isfinite(hi[i]) && hi[i] < -tol * (1.0 + std::abs(qp.ub_A[i]));
     if (low || high) {
-      result.status = QpStatus::infeasible;
+      result.status = QpStatus::kInfeasible;
       detail::setQpMessage(result, "row %ld cannot hold with every variable fixed",
                            static_cast<long>(i));
     }
@@ -197,12 +197,12 @@ void ActiveSetSolver::Workspace::mainLoop(Clock::time_point start) {
     double viol = 0.0;
     if (!mostViolated(p, sp, viol)) return;  // optimal (checked before the caps)
     if (result.iterations >= max_iter) {
-      result.status = QpStatus::max_iterations;
+      result.status = QpStatus::kMaxIterations;
       detail::setQpMessage(result, "stopped after %d active-set changes", result.iterations);
       return;
     }
     if (time_limit > 0.0 && elapsedUs(start) > time_limit) {
-      result.status = QpStatus::time_limit;
+      result.status = QpStatus::kTimeLimit;
       detail::setQpMessage(result, "stopped at the time limit of %g us", time_limit);
       return;
     }
@@ -214,7 +214,7 @@ void ActiveSetSolver::Workspace::mainLoop(Clock::time_point start) {
     // Add p, releasing blocking constraints with partial (dual) steps on the way.
     for (;;) {
       if (result.iterations >= max_iter) {
-        result.status = QpStatus::max_iterations;
+        result.status = QpStatus::kMaxIterations;
         detail::setQpMessage(result, "stopped after %d active-set changes", result.iterations);
         return;
       }
@@ -241,7 +241,7 @@ void ActiveSetSolver::Workspace::mainLoop(Clock::time_point start) {
         t2 = std::max(0.0, slack) / (v_norm * v_norm);
       }
       if (k < 0 && !independent) {
-        result.status = QpStatus::infeasible;
+        result.status = QpStatus::kInfeasible;
         detail::setQpMessage(
             result, "%s %ld conflicts with the active constraints",
             p_equality ? "equality row" : (isRow(p) ? "row" : "bound of variable"),

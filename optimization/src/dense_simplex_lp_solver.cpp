@@ -22,7 +22,7 @@ constexpr double kMinRcond = 1e-13;      // a basis worse than this is dropped f
 constexpr int kPivotsPerInversion = 48;  // rebuild the tableau from a fresh LU this often
 constexpr int kDegenerateRunForBland = 30;
 
-enum class VarState : unsigned char { basic, at_lower, at_upper, free_at_zero };
+enum class VarState : unsigned char { kBasic, kAtLower, kAtUpper, kFreeAtZero };
 
 }  // namespace
 
@@ -52,19 +52,19 @@ struct DenseSimplexLpSolver::Impl {
   bool values_stale = false;
   LpResult result;
 
-  bool isBasic(int j) const { return state[j] == VarState::basic; }
+  bool isBasic(int j) const { return state[j] == VarState::kBasic; }
 
   // A nonbasic variable sits on a bound (or at 0 when free); `prefer_upper` keeps its side.
   void placeNonbasic(int j, bool prefer_upper) {
     const bool lo = std::isfinite(lower[j]), up = std::isfinite(upper[j]);
     if (lo && (!prefer_upper || !up)) {
-      state[j] = VarState::at_lower;
+      state[j] = VarState::kAtLower;
       x[j] = lower[j];
     } else if (up) {
-      state[j] = VarState::at_upper;
+      state[j] = VarState::kAtUpper;
       x[j] = upper[j];
     } else {
-      state[j] = VarState::free_at_zero;
+      state[j] = VarState::kFreeAtZero;
       x[j] = 0.0;
     }
   }
@@ -73,7 +73,7 @@ struct DenseSimplexLpSolver::Impl {
     for (int j = 0; j < n; ++j) placeNonbasic(j, false);
     for (int i = 0; i < m; ++i) {
       head[i] = n + i;
-      state[n + i] = VarState::basic;
+      state[n + i] = VarState::kBasic;
     }
     // B = −I: T = −M.
     T = -M;
@@ -132,21 +132,21 @@ struct DenseSimplexLpSolver::Impl {
     for (int j = 0; j < N; ++j) {
       double score = 0.0, dir = 0.0;
       switch (state[j]) {
-        case VarState::basic:
+        case VarState::kBasic:
           continue;
-        case VarState::at_lower:
+        case VarState::kAtLower:
           if (upper[j] > lower[j] && d[j] < -kOptimalityTol) {
             score = -d[j];
             dir = 1.0;
           }
           break;
-        case VarState::at_upper:
+        case VarState::kAtUpper:
           if (upper[j] > lower[j] && d[j] > kOptimalityTol) {
             score = d[j];
             dir = -1.0;
           }
           break;
-        case VarState::free_at_zero:
+        case VarState::kFreeAtZero:
           if (std::abs(d[j]) > kOptimalityTol) {
             score = std::abs(d[j]);
             dir = d[j] < 0.0 ? 1.0 : -1.0;
@@ -167,7 +167,7 @@ struct DenseSimplexLpSolver::Impl {
     return best;
   }
 
-  enum class Step { pivoted, flipped, unbounded };
+  enum class Step { kPivoted, kFlipped, kUnbounded };
 
   // Ratio test for entering q moving in `dir`, then the step: a bound flip of q or a pivot.
   Step step(int q, double dir, bool bland) {
@@ -185,13 +185,13 @@ struct DenseSimplexLpSolver::Impl {
             std::min(theta_max, (x[b] - work_lower[b] + (bland ? 0.0 : kHarrisTol)) / -alpha);
     }
     if (range <= theta_max) {
-      if (!std::isfinite(range)) return Step::unbounded;
+      if (!std::isfinite(range)) return Step::kUnbounded;
       // q runs to its other bound before any basic variable blocks.
-      state[q] = dir > 0.0 ? VarState::at_upper : VarState::at_lower;
+      state[q] = dir > 0.0 ? VarState::kAtUpper : VarState::kAtLower;
       x[q] = dir > 0.0 ? upper[q] : lower[q];
       for (int i = 0; i < m; ++i) x[head[i]] -= dir * range * T(i, q);
       degenerate_run = 0;
-      return Step::flipped;
+      return Step::kFlipped;
     }
     // Pass 2: among the rows blocking within theta_max, the largest pivot (Bland: first index).
     int r = -1;
@@ -228,7 +228,7 @@ struct DenseSimplexLpSolver::Impl {
     work_lower[leaving] = lower[leaving];
     work_upper[leaving] = upper[leaving];
     phase_cost[leaving] = 0.0;
-    state[leaving] = x[leaving] == lower[leaving] ? VarState::at_lower : VarState::at_upper;
+    state[leaving] = x[leaving] == lower[leaving] ? VarState::kAtLower : VarState::kAtUpper;
     // Pivot on T(r, q).
     pivot_row = T.row(r) / T(r, q);
     column = T.col(q);
@@ -242,10 +242,10 @@ struct DenseSimplexLpSolver::Impl {
     const double dq = d[q];
     d.noalias() -= dq * pivot_row;
     head[r] = q;
-    state[q] = VarState::basic;
+    state[q] = VarState::kBasic;
     d[q] = 0.0;
     ++pivots_since_inversion;
-    return Step::pivoted;
+    return Step::kPivoted;
   }
 
   // Relaxes each violated basic variable's bounds to [upper, ∞) or (−∞, lower] and prices the
@@ -302,22 +302,22 @@ struct DenseSimplexLpSolver::Impl {
   // so it also minimises the violation sum over the unrelaxed set, which any feasible point
   // would beat.
   LpStatus phaseOne(int& iterations) {
-    if (!markInfeasibilities()) return LpStatus::optimal;
+    if (!markInfeasibilities()) return LpStatus::kOptimal;
     computeReducedCosts(phase_cost);
     while (true) {
-      if (iterations >= settings.iteration_limit) return LpStatus::iteration_limit;
+      if (iterations >= settings.iteration_limit) return LpStatus::kIterationLimit;
       const bool bland = degenerate_run > kDegenerateRunForBland;
       double dir = 0.0;
       const int q = price(bland, dir);
       if (q < 0) {
         for (int i = 0; i < m; ++i)
-          if (phase_cost[head[i]] != 0.0) return LpStatus::infeasible;
-        return LpStatus::optimal;
+          if (phase_cost[head[i]] != 0.0) return LpStatus::kInfeasible;
+        return LpStatus::kOptimal;
       }
       ++iterations;
-      if (step(q, dir, bland) == Step::unbounded) return LpStatus::numerical_error;
+      if (step(q, dir, bland) == Step::kUnbounded) return LpStatus::kNumericalError;
       if (!maintain()) {
-        if (!markInfeasibilities()) return LpStatus::optimal;
+        if (!markInfeasibilities()) return LpStatus::kOptimal;
       } else {
         restoreReached();
       }
@@ -326,7 +326,7 @@ struct DenseSimplexLpSolver::Impl {
       if (!left) {
         work_lower = lower;
         work_upper = upper;
-        return LpStatus::optimal;
+        return LpStatus::kOptimal;
       }
       computeReducedCosts(phase_cost);
     }
@@ -338,18 +338,18 @@ struct DenseSimplexLpSolver::Impl {
     phase_cost.setZero();
     computeReducedCosts(cost);
     while (true) {
-      if (iterations >= settings.iteration_limit) return LpStatus::iteration_limit;
+      if (iterations >= settings.iteration_limit) return LpStatus::kIterationLimit;
       const bool bland = degenerate_run > kDegenerateRunForBland;
       double dir = 0.0;
       const int q = price(bland, dir);
-      if (q < 0) return LpStatus::optimal;
+      if (q < 0) return LpStatus::kOptimal;
       ++iterations;
       const Step s = step(q, dir, bland);
-      if (s == Step::unbounded) return LpStatus::unbounded;
+      if (s == Step::kUnbounded) return LpStatus::kUnbounded;
       if (pivots_since_inversion >= kPivotsPerInversion) {
         if (!reinvert()) {
           slackBasis();
-          return LpStatus::numerical_error;  // the caller restarts from phase 1
+          return LpStatus::kNumericalError;  // the caller restarts from phase 1
         }
         computeReducedCosts(cost);
       }
@@ -401,7 +401,7 @@ void DenseSimplexLpSolver::setup(const LpProblem& p) {
   d.phase_cost = Eigen::VectorXd::Zero(N);
   d.T.resize(m, N);
   d.head.resize(m);
-  d.state.assign(N, VarState::at_lower);
+  d.state.assign(N, VarState::kAtLower);
   d.x = Eigen::VectorXd::Zero(N);
   d.d = Eigen::VectorXd::Zero(N);
   d.basic_cost.resize(m);
@@ -425,7 +425,7 @@ void DenseSimplexLpSolver::setObjective(const Eigen::Ref<const Eigen::VectorXd>&
   MCID_CHECK_SIZE("LP objective", c.size(), d.n);
   MCID_THROW_UNLESS(c.allFinite(), InputError, "LP: objective must be finite");
   d.objective = c;
-  d.cost.head(d.n) = (sense == LpSense::minimize ? 1.0 : -1.0) * c;
+  d.cost.head(d.n) = (sense == LpSense::kMinimize ? 1.0 : -1.0) * c;
 }
 
 void DenseSimplexLpSolver::setColumnBounds(int col, double lower, double upper) {
@@ -436,7 +436,7 @@ void DenseSimplexLpSolver::setColumnBounds(int col, double lower, double upper) 
   detail::checkLpBounds(lower, upper, "column", col);
   d.lower[col] = lower;
   d.upper[col] = upper;
-  if (!d.isBasic(col)) d.placeNonbasic(col, d.state[col] == VarState::at_upper);
+  if (!d.isBasic(col)) d.placeNonbasic(col, d.state[col] == VarState::kAtUpper);
   d.values_stale = true;
 }
 
@@ -449,7 +449,7 @@ void DenseSimplexLpSolver::setRowBounds(int row, double lower, double upper) {
   const int j = d.n + row;
   d.lower[j] = lower / d.row_scale[row];
   d.upper[j] = upper / d.row_scale[row];
-  if (!d.isBasic(j)) d.placeNonbasic(j, d.state[j] == VarState::at_upper);
+  if (!d.isBasic(j)) d.placeNonbasic(j, d.state[j] == VarState::kAtUpper);
   d.values_stale = true;
 }
 
@@ -458,28 +458,28 @@ const LpResult& DenseSimplexLpSolver::solve() {
   LpResult& r = d.result;
   r.iterations = 0;
   if (!d.ready) {
-    r.status = LpStatus::not_set_up;
+    r.status = LpStatus::kNotSetUp;
     return r;
   }
   if (d.values_stale) d.computeBasicValues();
   d.degenerate_run = 0;
   int iterations = 0;
-  LpStatus status = LpStatus::numerical_error;
+  LpStatus status = LpStatus::kNumericalError;
   // Normally one round; another follows when the refined vertex turns out slightly infeasible
   // or a singular basis forced a restart from the slack basis.
   for (int round = 0; round < 4; ++round) {
     status = d.phaseOne(iterations);
-    if (status != LpStatus::optimal) break;
+    if (status != LpStatus::kOptimal) break;
     status = d.phaseTwo(iterations);
-    if (status == LpStatus::numerical_error) continue;  // restarted from the slack basis
-    if (status != LpStatus::optimal) break;
+    if (status == LpStatus::kNumericalError) continue;  // restarted from the slack basis
+    if (status != LpStatus::kOptimal) break;
     d.refineBasicValues();
     if (d.maxViolation() <= kFeasibilityTol) break;
-    status = LpStatus::numerical_error;
+    status = LpStatus::kNumericalError;
   }
   r.status = status;
   r.iterations = iterations;
-  if (status != LpStatus::optimal) return r;
+  if (status != LpStatus::kOptimal) return r;
   r.x = d.x.head(d.n);
   r.objective_value = d.objective.dot(r.x);
   return r;

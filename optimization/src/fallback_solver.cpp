@@ -46,8 +46,8 @@ const QpResult& FallbackSolver::finish(double start) {
 }
 
 const QpResult& FallbackSolver::ranOutOfTime(double start, const char* where) {
-  result_.status = QpStatus::time_limit;
-  result_.backend = QpBackend::none;
+  result_.status = QpStatus::kTimeLimit;
+  result_.backend = QpBackend::kNone;
   const std::string_view primary = primary_->name(), said = toString(result_.primary_status);
   std::snprintf(result_.message.data(), result_.message.size(),
                 "time budget of %g us ran out %s (%.*s said %.*s)", budget_us_, where,
@@ -63,29 +63,29 @@ const QpResult& FallbackSolver::solve(const DenseQp& qp, WarmStart warm) {
 
   limitFor(*primary_);
   const QpResult& first = primary_->solve(qp, warm);
-  if (first.status == QpStatus::solved || first.status == QpStatus::invalid_input) {
+  if (first.status == QpStatus::kSolved || first.status == QpStatus::kInvalidInput) {
     // Bad input is bad for every backend: no point asking again.
     result_ = first;
     result_.primary_status = first.status;
     result_.used_fallback = false;
     result_.cold_retry = false;
-    if (!first.solved()) result_.backend = QpBackend::none;
+    if (!first.solved()) result_.backend = QpBackend::kNone;
     return finish(start);
   }
   const QpStatus primary_status = first.status;
   result_.primary_status = primary_status;
   result_.used_fallback = false;
   result_.cold_retry = false;
-  if (primary_status == QpStatus::time_limit || remaining(start) <= 0.0) {
+  if (primary_status == QpStatus::kTimeLimit || remaining(start) <= 0.0) {
     result_.x = first.x;
     return ranOutOfTime(start, "in the primary solve");
   }
 
   // A warm start can mislead the primary (a stale active set, pins that make it infeasible):
   // one cold retry, bounded by the rest of the budget.
-  if (warm == WarmStart::from_previous) {
+  if (warm == WarmStart::kFromPrevious) {
     limitFor(*primary_);
-    const QpResult& again = primary_->solve(qp, WarmStart::none);
+    const QpResult& again = primary_->solve(qp, WarmStart::kNone);
     if (again.solved()) {
       result_ = again;
       result_.primary_status = primary_status;
@@ -116,11 +116,11 @@ const QpResult& FallbackSolver::solve(const DenseQp& qp, WarmStart warm) {
         secondary_fastest_us_ > 0.0 ? std::min(secondary_fastest_us_, secondary_us) : secondary_us;
     return finish(start);
   }
-  if (second.status == QpStatus::time_limit || remaining(start) <= 0.0)
+  if (second.status == QpStatus::kTimeLimit || remaining(start) <= 0.0)
     return ranOutOfTime(start, "in the secondary solve");
   // Both failed: report the primary's verdict (e.g. the active-set certificate of
   // infeasibility) and name both.
-  result_.backend = QpBackend::none;
+  result_.backend = QpBackend::kNone;
   result_.status = primary_status;
   // string_views printed with %.*s: the failure path allocates nothing either.
   const std::string_view p = primary_->name(), ps = toString(primary_status);

@@ -102,7 +102,7 @@ void GlpkLpSolver::setObjective(const Eigen::Ref<const Eigen::VectorXd>& c, LpSe
   MCID_THROW_UNLESS(d.lp != nullptr, InputError, "LP: setObjective before setup");
   MCID_CHECK_SIZE("LP objective", c.size(), d.cols);
   MCID_THROW_UNLESS(c.allFinite(), InputError, "LP: objective must be finite");
-  glp_set_obj_dir(d.lp, sense == LpSense::minimize ? GLP_MIN : GLP_MAX);
+  glp_set_obj_dir(d.lp, sense == LpSense::kMinimize ? GLP_MIN : GLP_MAX);
   for (int j = 0; j < d.cols; ++j) glp_set_obj_coef(d.lp, j + 1, c[j]);
 }
 
@@ -128,7 +128,7 @@ const LpResult& GlpkLpSolver::solve() {
   Impl& d = *impl_;
   LpResult& r = d.result;
   if (d.lp == nullptr) {
-    r.status = LpStatus::not_set_up;
+    r.status = LpStatus::kNotSetUp;
     return r;
   }
   const int iterations_before = glp_get_it_cnt(d.lp);
@@ -140,28 +140,28 @@ const LpResult& GlpkLpSolver::solve() {
   }
   r.iterations = glp_get_it_cnt(d.lp) - iterations_before;
   if (ret == GLP_EITLIM) {
-    r.status = LpStatus::iteration_limit;
+    r.status = LpStatus::kIterationLimit;
     return r;
   }
   if (ret != 0) {
-    r.status = LpStatus::numerical_error;
+    r.status = LpStatus::kNumericalError;
     return r;
   }
   switch (glp_get_status(d.lp)) {
     case GLP_OPT:
-      r.status = LpStatus::optimal;
+      r.status = LpStatus::kOptimal;
       break;
     case GLP_NOFEAS:
-      r.status = LpStatus::infeasible;
+      r.status = LpStatus::kInfeasible;
       break;
     case GLP_UNBND:
-      r.status = LpStatus::unbounded;
+      r.status = LpStatus::kUnbounded;
       break;
     default:
-      r.status = LpStatus::numerical_error;
+      r.status = LpStatus::kNumericalError;
       break;
   }
-  if (r.status != LpStatus::optimal) return r;
+  if (r.status != LpStatus::kOptimal) return r;
   r.objective_value = glp_get_obj_val(d.lp);
   for (int j = 0; j < d.cols; ++j) r.x[j] = glp_get_col_prim(d.lp, j + 1);
   return r;

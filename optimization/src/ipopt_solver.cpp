@@ -288,19 +288,19 @@ QpStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level:
-      return QpStatus::solved;
+      return QpStatus::kSolved;
     case Ipopt::Infeasible_Problem_Detected:
-      return QpStatus::infeasible;
+      return QpStatus::kInfeasible;
     case Ipopt::Maximum_Iterations_Exceeded:
-      return QpStatus::max_iterations;
+      return QpStatus::kMaxIterations;
     case Ipopt::Maximum_CpuTime_Exceeded:
-      return QpStatus::time_limit;
+      return QpStatus::kTimeLimit;
     case Ipopt::Invalid_Problem_Definition:
     case Ipopt::Invalid_Option:
     case Ipopt::Invalid_Number_Detected:
-      return QpStatus::invalid_input;
+      return QpStatus::kInvalidInput;
     default:
-      return QpStatus::numerical_error;
+      return QpStatus::kNumericalError;
   }
 }
 
@@ -440,7 +440,7 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
   const auto start = std::chrono::steady_clock::now();
   auto& m = *impl_;
   auto& r = m.result;
-  r.backend = QpBackend::ipopt;
+  r.backend = QpBackend::kIpopt;
   r.message[0] = '\0';
   r.iterations = 0;
   r.kkt = KktResiduals{};
@@ -454,7 +454,7 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
   };
   if (!detail::qpSizesMatch(qp, m.n, m.me, m.mi, m.mls, r) ||
       (m.settings.check_input && !detail::qpValuesUsable(qp, r))) {
-    r.status = QpStatus::invalid_input;
+    r.status = QpStatus::kInvalidInput;
     return finish();
   }
 
@@ -463,7 +463,7 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
   std::vector<Index> eq_rows =
       independentEqualityRows(qp, m.settings.dependency_tolerance, inconsistent);
   if (inconsistent >= 0) {
-    r.status = QpStatus::infeasible;
+    r.status = QpStatus::kInfeasible;
     detail::setQpMessage(r, "equality row %ld contradicts the other equality rows",
                          static_cast<long>(inconsistent));
     m.have_prev = false;
@@ -477,7 +477,7 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
   }
   m.nlp->qp = &qp;
   m.nlp->scaleLeastSquaresRows();
-  const bool use_warm = warm == WarmStart::from_previous && m.have_prev;
+  const bool use_warm = warm == WarmStart::kFromPrevious && m.have_prev;
   m.nlp->warm = use_warm;
   auto opts = m.app->Options();
   opts->SetStringValue("warm_start_init_point", use_warm ? "yes" : "no");
@@ -503,21 +503,21 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
   m.first = false;
   r.status = mapStatus(status);
   if (status == Ipopt::User_Requested_Stop && m.nlp->stopped_at_deadline)
-    r.status = QpStatus::time_limit;
+    r.status = QpStatus::kTimeLimit;
   auto stats = m.app->Statistics();
   if (Ipopt::IsValid(stats)) r.iterations = stats->IterationCount();
-  if (r.status == QpStatus::time_limit) {
+  if (r.status == QpStatus::kTimeLimit) {
     detail::setQpMessage(r, "Ipopt stopped at the time limit of %g us", limit_us);
   } else if (status == Ipopt::Not_Enough_Degrees_Of_Freedom) {
     detail::setQpMessage(r,
                          "Ipopt refuses more independent equality rows (%ld) than free variables",
                          static_cast<long>(m.nlp->eqRows().size()));
-  } else if (r.status != QpStatus::solved && r.status != QpStatus::invalid_input) {
+  } else if (r.status != QpStatus::kSolved && r.status != QpStatus::kInvalidInput) {
     // Ipopt has no answer: can the constraints hold at all? (An LP, if time is left.)
     const bool time_left = limit_us <= 0.0 || elapsedUs() < limit_us;
     detail::PhaseOne phase_one;
     if (time_left && detail::minimumViolation(qp, phase_one) && phase_one.infeasible) {
-      r.status = QpStatus::infeasible;
+      r.status = QpStatus::kInfeasible;
       detail::setQpMessage(r,
                            "constraints cannot hold (Ipopt status %d; %s %ld is violated by "
                            "at least %.3g)",
@@ -527,7 +527,7 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
     } else {
       detail::setQpMessage(r, "Ipopt returned status %d", static_cast<int>(status));
     }
-  } else if (r.status == QpStatus::infeasible) {
+  } else if (r.status == QpStatus::kInfeasible) {
     detail::setQpMessage(r, "Ipopt detected infeasible constraints");
   }
 
@@ -550,7 +550,7 @@ const QpResult& IpoptSolver::solve(const DenseQp& qp, WarmStart warm) {
   }
   r.objective = qp.objective(r.x);
   if (m.settings.compute_kkt) r.kkt = computeKktResiduals(qp, r);
-  m.have_prev = r.status == QpStatus::solved;
+  m.have_prev = r.status == QpStatus::kSolved;
   return finish();
 }
 

@@ -8,39 +8,11 @@
 
 namespace mcid {
 
-std::string_view toString(LpStatus status) {
-  switch (status) {
-    case LpStatus::optimal:
-      return "optimal";
-    case LpStatus::infeasible:
-      return "infeasible";
-    case LpStatus::unbounded:
-      return "unbounded";
-    case LpStatus::iteration_limit:
-      return "iteration limit";
-    case LpStatus::numerical_error:
-      return "numerical error";
-    case LpStatus::not_set_up:
-      return "not set up";
-  }
-  return "unknown";
-}
-
-std::string_view toString(LpBackend backend) {
-  switch (backend) {
-    case LpBackend::glpk:
-      return "glpk";
-    case LpBackend::dense_simplex:
-      return "dense-simplex";
-  }
-  return "unknown";
-}
-
 std::unique_ptr<LpSolver> makeLpSolver(LpBackend backend, const LpSettings& settings) {
   switch (backend) {
-    case LpBackend::glpk:
+    case LpBackend::kGlpk:
       return std::make_unique<GlpkLpSolver>(settings);
-    case LpBackend::dense_simplex:
+    case LpBackend::kDenseSimplex:
       return std::make_unique<DenseSimplexLpSolver>(settings);
   }
   throw InputError("unknown LP backend");

@@ -44,7 +44,7 @@ Index QpPattern::add(std::vector<QpBlock>& blocks,
 Index QpPattern::addTask(std::string name, Index rows, std::vector<Index> columns, TaskForm form) {
   const Index id = add(tasks_, task_rows_, "task", std::move(name), rows, std::move(columns));
   tasks_.back().form = form;
-  if (form == TaskForm::factored) {
+  if (form == TaskForm::kFactored) {
     tasks_.back().first_ls_row = ls_rows_;
     ls_rows_ += rows;
   }
@@ -71,7 +71,7 @@ QpStructure QpPattern::structure() const {
   cs_di* T = cs_di_spalloc(static_cast<int>(std::max<Index>(task_rows_, 1)), static_cast<int>(n_),
                            static_cast<int>(nnz + n_), 1, 1);
   for (const auto& b : tasks_)
-    if (b.form == TaskForm::summed)
+    if (b.form == TaskForm::kSummed)
       for (Index r = 0; r < b.rows; ++r)
         for (Index c : b.columns)
           cs_di_entry(T, static_cast<int>(b.first_row + r), static_cast<int>(c), 1.0);
@@ -99,7 +99,7 @@ QpStructure QpPattern::structure() const {
   s.A_pattern = rows(inequalities_, in_rows_);
   s.A_ls_pattern = BoolMatrix::Constant(ls_rows_, n_, false);
   for (const auto& b : tasks_)
-    if (b.form == TaskForm::factored)
+    if (b.form == TaskForm::kFactored)
       for (Index r = 0; r < b.rows; ++r)
         for (Index c : b.columns) s.A_ls_pattern(b.first_ls_row + r, c) = true;
   return s;

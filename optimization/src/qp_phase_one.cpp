@@ -51,7 +51,7 @@ bool minimumViolation(const DenseQp& qp, PhaseOne& out) {
   GlpkLpSolver lp;
   lp.setup(p);
   const LpResult& r = lp.solve();
-  if (r.status != LpStatus::optimal) return false;
+  if (r.status != LpStatus::kOptimal) return false;
   const Eigen::VectorXd x = r.x.head(n);
   for (Index i = 0; i < m; ++i) {
     const double v = r.x[n + i];

@@ -116,7 +116,7 @@ void QpProblem::form(DenseQp& qp) {
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     const auto& cols = tasks[t].columns;
     const Index k = static_cast<Index>(cols.size());
-    if (tasks[t].form == TaskForm::factored) {
+    if (tasks[t].form == TaskForm::kFactored) {
       // The rows W A, W b themselves (DenseQp::A_ls): never multiplied out.
       for (Index r = 0; r < tasks[t].rows; ++r) {
         const double s = std::sqrt(task_w_[t][r]);
@@ -196,7 +196,7 @@ double QpProblem::objectiveConstant() const {
   // Factored tasks carry their ½‖W b‖² inside the DenseQp objective already.
   double c = 0.0;
   for (std::size_t t = 0; t < task_b_.size(); ++t)
-    if (pattern_.tasks()[t].form == TaskForm::summed)
+    if (pattern_.tasks()[t].form == TaskForm::kSummed)
       c += 0.5 * task_w_[t].dot(task_b_[t].cwiseProduct(task_b_[t]));
   return c;
 }

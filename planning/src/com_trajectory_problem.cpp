@@ -119,7 +119,7 @@ ComTrajectoryProblem::ComTrajectoryProblem(const ContactPlan& plan,
         r = s.com_regions[k];
       } else {
         const FeasibleRegion fr = computeFeasibleRegion(stance);
-        MCID_THROW_UNLESS(fr.status == RegionStatus::ok, InputError, "CoM trajectory: phases[", k,
+        MCID_THROW_UNLESS(fr.status == RegionStatus::kOk, InputError, "CoM trajectory: phases[", k,
                           "]: no CoM feasible region (", toString(fr.status), ")");
         r = fr.vertices;
       }

@@ -10,24 +10,6 @@
 
 namespace mcid {
 
-const char* toString(RegionStatus status) {
-  switch (status) {
-    case RegionStatus::ok:
-      return "ok";
-    case RegionStatus::degenerate:
-      return "degenerate";
-    case RegionStatus::empty:
-      return "empty";
-    case RegionStatus::unbounded:
-      return "unbounded";
-    case RegionStatus::lp_limit:
-      return "lp limit";
-    case RegionStatus::lp_failure:
-      return "lp failure";
-  }
-  return "unknown";
-}
-
 void validateStance(const StaticStance& s) {
   MCID_THROW_UNLESS(!s.contacts.empty(), InputError,
                     "stance: expected at least one contact, got 0");
@@ -132,9 +114,9 @@ class StaticEquilibriumLp {
   /// Support point of the region in direction d (world xy), or the LP status on failure.
   LpStatus support(const Eigen::Vector2d& d, Eigen::Vector2d& point) {
     objective_.tail<2>() = d;
-    solver_->setObjective(objective_, LpSense::maximize);
+    solver_->setObjective(objective_, LpSense::kMaximize);
     const LpResult& r = solver_->solve();
-    if (r.status == LpStatus::optimal) point = r.x.tail<2>() + origin_.head<2>();
+    if (r.status == LpStatus::kOptimal) point = r.x.tail<2>() + origin_.head<2>();
     return r.status;
   }
 
@@ -143,8 +125,8 @@ class StaticEquilibriumLp {
     if ((c.array() < box_lo_.array()).any() || (c.array() > box_hi_.array()).any()) return false;
     solver_->setColumnBounds(cols_ - 2, c.x(), c.x());
     solver_->setColumnBounds(cols_ - 1, c.y(), c.y());
-    solver_->setObjective(objective_.setZero(), LpSense::minimize);
-    return solver_->solve().status == LpStatus::optimal;
+    solver_->setObjective(objective_.setZero(), LpSense::kMinimize);
+    return solver_->solve().status == LpStatus::kOptimal;
   }
 
   /// True if a region point lies on the search box (the region is unbounded there).
@@ -203,23 +185,23 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
     node.direction = Eigen::Vector2d(std::cos(th), std::sin(th));
     const LpStatus st = lp.support(node.direction, node.point);
     ++region.lp_count;
-    if (st == LpStatus::infeasible) {
-      region.status = RegionStatus::empty;
+    if (st == LpStatus::kInfeasible) {
+      region.status = RegionStatus::kEmpty;
       return region;
     }
-    if (st != LpStatus::optimal) {
-      region.status = RegionStatus::lp_failure;
+    if (st != LpStatus::kOptimal) {
+      region.status = RegionStatus::kLpFailure;
       return region;
     }
     nodes.push_back(node);
   }
-  region.status = RegionStatus::ok;
+  region.status = RegionStatus::kOk;
   // Sweeping the edges in angular order gives each LP a direction next to the previous one, so
   // the warm-started engine starts from a neighbouring vertex: about 2 pivots per LP instead of
   // 15 on a humanoid's torque-limited region (30 joint-torque rows).
   const bool sweep =
-      settings.edge_order == EdgeOrder::angular_sweep ||
-      (settings.edge_order == EdgeOrder::automatic && settings.area_tolerance <= 0.0);
+      settings.edge_order == EdgeOrder::kAngularSweep ||
+      (settings.edge_order == EdgeOrder::kAutomatic && settings.area_tolerance <= 0.0);
   std::size_t cursor = 0;
   while (true) {
     double total_area = 0.0, best_area = -1.0;
@@ -262,7 +244,7 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
     if (best == nodes.size()) break;
     if (settings.area_tolerance > 0.0 && total_area <= settings.area_tolerance) break;
     if (region.lp_count >= settings.max_lps) {
-      region.status = RegionStatus::lp_limit;
+      region.status = RegionStatus::kLpLimit;
       break;
     }
     Node& a = nodes[best];
@@ -271,8 +253,8 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
     z.direction = outwardNormal(a.point, b.point);
     const LpStatus st = lp.support(z.direction, z.point);
     ++region.lp_count;
-    if (st != LpStatus::optimal) {
-      region.status = RegionStatus::lp_failure;
+    if (st != LpStatus::kOptimal) {
+      region.status = RegionStatus::kLpFailure;
       break;
     }
     if (z.direction.dot(z.point - a.point) <= settings.tolerance) {
@@ -295,12 +277,12 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
   }
   region.vertices = removeCollinear(region.vertices, settings.tolerance);
   region.outer = removeCollinear(region.outer, settings.tolerance);
-  if (region.status == RegionStatus::ok) {
+  if (region.status == RegionStatus::kOk) {
     for (const auto& v : region.vertices)
-      if (lp.onBox(v, 1e-6)) region.status = RegionStatus::unbounded;
+      if (lp.onBox(v, 1e-6)) region.status = RegionStatus::kUnbounded;
   }
-  if (region.status == RegionStatus::ok && std::abs(region.area()) < 1e-10)
-    region.status = RegionStatus::degenerate;
+  if (region.status == RegionStatus::kOk && std::abs(region.area()) < 1e-10)
+    region.status = RegionStatus::kDegenerate;
   return region;
 }
 

@@ -33,25 +33,25 @@ void PlanClock::reset(double plan_time) {
   skip_left_ = skip_rate_ = 0.0;
   holding_ = -1;
   held_ = 0.0;
-  last_event_ = ClockEvent::none;
+  last_event_ = ClockEvent::kNone;
   for (Landing& l : landings_) l.done = l.time <= plan_time;
 }
 
 double PlanClock::update(
     double dt, const Eigen::Ref<const Eigen::Array<bool, Eigen::Dynamic, 1>>& in_contact) {
   MCID_CHECK_SIZE("PlanClock::update: in_contact", in_contact.size(), contact_count_);
-  last_event_ = ClockEvent::none;
+  last_event_ = ClockEvent::kNone;
   wall_time_ += dt;
   const double before = plan_time_;
   if (holding_ >= 0) {
     Landing& l = landings_[holding_];
     held_ += dt;
     if (in_contact[l.contact] || held_ >= settings_.max_shift - 1e-12) {
-      last_event_ = in_contact[l.contact] ? ClockEvent::touchdown : ClockEvent::hold_timeout;
+      last_event_ = in_contact[l.contact] ? ClockEvent::kTouchdown : ClockEvent::kHoldTimeout;
       l.done = true;
       holding_ = -1;
     } else {
-      last_event_ = ClockEvent::hold_for_touchdown;
+      last_event_ = ClockEvent::kHoldForTouchdown;
     }
     rate_ = 0.0;
     return plan_time_;
@@ -71,14 +71,14 @@ double PlanClock::update(
       if (next < l.time - kTimeEpsilon) {  // early: catch up the rest of the swing
         skip_left_ += l.time - next;
         skip_rate_ = skip_left_ / settings_.catch_up_time;
-        last_event_ = ClockEvent::early_touchdown;
+        last_event_ = ClockEvent::kEarlyTouchdown;
       }
     } else if (l.time <= next + kTimeEpsilon) {  // due but not detected: hold at the landing
       next = std::max(plan_time_, l.time);
       if (settings_.max_shift > 0.0) {
         holding_ = i;
         held_ = 0.0;
-        last_event_ = ClockEvent::hold_for_touchdown;
+        last_event_ = ClockEvent::kHoldForTouchdown;
       } else {
         l.done = true;
       }

@@ -122,7 +122,7 @@ JointLoad bestLoad(const Model& model,
   GlpkLpSolver solver;
   solver.setup(lp);
   const LpResult& r = solver.solve();
-  if (r.status != LpStatus::optimal) return {};
+  if (r.status != LpStatus::kOptimal) return {};
   const Eigen::VectorXd F = F_of_lambda * r.x.head(n_lambda);
   std::vector<Vector6d> wrenches(static_cast<std::size_t>(L));
   for (int l = 0; l < L; ++l) wrenches[static_cast<std::size_t>(l)] = F.segment<6>(6 * l);
@@ -198,7 +198,7 @@ std::vector<PhaseFeasibility> analysePlanFeasibility(const Model& model,
     friction_only.wrench_limits = {};
     pf.friction_region_area = computeFeasibleRegion(friction_only).area();
     pf.com_margin = std::numeric_limits<double>::infinity();
-    const bool has_region = pf.region.status == RegionStatus::ok && pf.region.vertices.size() >= 3;
+    const bool has_region = pf.region.status == RegionStatus::kOk && pf.region.vertices.size() >= 3;
     for (double t = pf.start; t <= t_end + 1e-9; t += settings.margin_sample_period) {
       CentroidalState s;
       reference.sample(t, s);

@@ -57,7 +57,7 @@ py::dict solveQp(const Eigen::MatrixXd& H,
   QpResult r;
   {
     py::gil_scoped_release release;
-    r = solver->solve(qp, WarmStart::none);
+    r = solver->solve(qp, WarmStart::kNone);
   }
   py::dict out;
   out["status"] = std::string(toString(r.status));

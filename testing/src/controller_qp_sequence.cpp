@@ -125,7 +125,7 @@ struct ControllerQpSequence::Impl {
     return cols;
   }
 
-  /// Issue 10.1's class: see ControllerQpTasks::random_sparse.
+  /// Issue 10.1's class: see ControllerQpTasks::kRandomSparse.
   void randomSparseSpecs(std::vector<TaskSpec>& specs) {
     const Index nr = kGeneratorsPerContact * L;
     const Index nj = kNv - 6;
@@ -233,7 +233,7 @@ struct ControllerQpSequence::Impl {
     // Pattern: tasks (Table 2, bipedal or multi-contact column), constraints.
     QpPattern pattern(n);
     std::vector<TaskSpec> specs;
-    if (opt.tasks == ControllerQpTasks::random_sparse)
+    if (opt.tasks == ControllerQpTasks::kRandomSparse)
       randomSparseSpecs(specs);
     else
       table2Specs(specs);
@@ -241,7 +241,7 @@ struct ControllerQpSequence::Impl {
       task_cols.push_back(s.cols);
       const double w = *std::max_element(s.weights.begin(), s.weights.end());
       pattern.addTask(s.name, s.rows, s.cols,
-                      w >= opt.factored_weight ? TaskForm::factored : TaskForm::summed);
+                      w >= opt.factored_weight ? TaskForm::kFactored : TaskForm::kSummed);
     }
     pattern.addEqualities("underactuation", 6, QpPattern::range(0, n));
     pattern.addInequalities("torque", kNv - 6, QpPattern::range(0, n));

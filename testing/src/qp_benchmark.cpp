@@ -58,12 +58,12 @@ double percentile(std::vector<double>& samples, double p) {
 
 std::vector<QpBenchRow> runQpBenchmark(const QpBenchOptions& options) {
   std::vector<QpBenchRow> rows;
-  for (ControllerQpTasks tasks : {ControllerQpTasks::table2, ControllerQpTasks::random_sparse})
+  for (ControllerQpTasks tasks : {ControllerQpTasks::kTable2, ControllerQpTasks::kRandomSparse})
     for (int contacts : {2, 4}) {
       auto add = [&](const char* solver, const char* mode, std::vector<double> us, int failures) {
         QpBenchRow row;
         row.n = ControllerQpSequence::kNv + ControllerQpSequence::kGeneratorsPerContact * contacts;
-        row.tasks = tasks == ControllerQpTasks::table2 ? "table2" : "random-sparse";
+        row.tasks = tasks == ControllerQpTasks::kTable2 ? "table2" : "random-sparse";
         row.solver = solver;
         row.mode = mode;
         row.ticks = static_cast<int>(us.size());
@@ -79,8 +79,8 @@ std::vector<QpBenchRow> runQpBenchmark(const QpBenchOptions& options) {
         timeDenseFloor(seq, 20);
         add("dense-floor", "cold", timeDenseFloor(seq, options.ticks), 0);
       }
-      for (WarmStart warm : {WarmStart::none, WarmStart::from_previous}) {
-        const char* mode = warm == WarmStart::none ? "cold" : "warm";
+      for (WarmStart warm : {WarmStart::kNone, WarmStart::kFromPrevious}) {
+        const char* mode = warm == WarmStart::kNone ? "cold" : "warm";
         {
           ControllerQpSequence seq(seq_options);
           ActiveSetSolver solver;

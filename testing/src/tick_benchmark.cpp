@@ -139,7 +139,7 @@ TickBenchRow runTickBenchmark(const Model& model,
     solve_us.push_back(s.controller->lastQpResult().solve_us);
     torque.push_back(t.torque);
     if (const TickStatus& st = s.controller->lastStatus(); !st.ok()) {
-      if (row.safety_events++ == 0) row.first_safety_reason = safetyReasonName(st.safety);
+      if (row.safety_events++ == 0) row.first_safety_reason = toString(st.safety);
     }
   }
   row.variables = s.controller->qpVariables();

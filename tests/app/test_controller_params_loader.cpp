@@ -74,7 +74,7 @@ TEST(ControllerParamsLoader, SupportTargetIsSelectableInTheMultiContactPreset) {
   EXPECT_EQ(p.feet.support_target, ContactAnchor::kTouchdown);
   EXPECT_EQ(p.hands.support_target, ContactAnchor::kPlanned);
   EXPECT_NE(errorOf("tasks: {hands: {support_target: sideways}}")
-                .find("tasks.hands.support_target: expected 'planned' or 'touchdown', got "
+                .find("tasks.hands.support_target: expected one of planned, touchdown, got "
                       "'sideways'"),
             std::string::npos);
 }
@@ -107,7 +107,7 @@ TEST(ControllerParamsLoader, EstimatorAnchor) {
       config::loadControllerParams(writeTempFile("anchor.yaml", "estimator: {anchor: touchdown}"));
   EXPECT_EQ(p.estimator.anchor, ContactAnchor::kTouchdown);
   EXPECT_NE(errorOf("estimator: {anchor: sideways}")
-                .find("estimator.anchor: expected 'planned' or 'touchdown', got 'sideways'"),
+                .find("estimator.anchor: expected one of planned, touchdown, got 'sideways'"),
             std::string::npos);
 }
 

@@ -62,7 +62,8 @@ TEST(WbcScenarioLoader, BadControllerSectionsNameFileAndKey) {
   msg = errorOf("  type: wbc\n  support_surfaces: [left_foot]\n");
   EXPECT_NE(msg.find("unknown contact surface 'left_foot'"), std::string::npos) << msg;
   msg = errorOf("  type: wbc\n", {"controller.params.torque_law.gain=half_mass"});
-  EXPECT_NE(msg.find("torque_law.gain: expected diagonal_mass or full_mass"), std::string::npos)
+  EXPECT_NE(msg.find("torque_law.gain: expected one of diagonal_mass, full_mass, got 'half_mass'"),
+            std::string::npos)
       << msg;
   msg = errorOf("  type: hold\n", {"controller.params.torque_law.lambda=3"});
   EXPECT_NE(msg.find("controller.params exists only for controller type wbc"), std::string::npos)

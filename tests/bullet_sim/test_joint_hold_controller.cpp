@@ -79,7 +79,7 @@ TEST_F(HoldController, GravityTorquesBalanceTheRobotOnItsFeet) {
 TEST_F(HoldController, PdPullsTowardsTheTargetWithinTheEffortLimits) {
   JointHoldParams params;
   params.gravity_compensation = false;
-  params.target = JointHoldParams::Target::Default;
+  params.target = JointHoldParams::Target::kDefault;
   params.posture = {{"arm_left_4_joint", -1.0}};
   JointHoldController hold(model_, robot_, params);
   RobotMeasurements m = measure(q_);  // elbow at the default -1.5

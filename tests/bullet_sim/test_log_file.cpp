@@ -73,7 +73,7 @@ std::string tempPath(const std::string& name) {
 TEST(LogFile, CsvRoundTripIsExact) {
   const std::string path = tempPath("exact.csv");
   LogFileOptions options;
-  options.format = LogFormat::Csv;
+  options.format = LogFormat::kCsv;
   const Eigen::MatrixXd data = writeLog(path, 2500, 11, 1000, options);
   const LogTable table = readLog(path);
   ASSERT_EQ(table.names.size(), 11u);
@@ -130,7 +130,7 @@ TEST(LogFile, RowStrideKeepsEveryNthRowAcrossBuffers) {
 
 TEST(LogFile, CompressesWhereItPays) {
   LogFileOptions h5, csv;
-  csv.format = LogFormat::Csv;
+  csv.format = LogFormat::kCsv;
   writeLog(tempPath("size.h5"), 6000, 40, 2000, h5);
   writeLog(tempPath("size.csv"), 6000, 40, 2000, csv);
   const double h5_bytes = static_cast<double>(std::filesystem::file_size(tempPath("size.h5")));
@@ -168,7 +168,7 @@ TEST(LogFile, BadFilesAreNamed) {
             }).find("/nonexistent/dir/log.h5: cannot create the log file"),
             std::string::npos);
   LogFileOptions csv;
-  csv.format = LogFormat::Csv;
+  csv.format = LogFormat::kCsv;
   EXPECT_NE(message([&] {
               LogFileWriter("/nonexistent/dir/log.csv", s.registry.names(), csv);
             }).find("/nonexistent/dir/log.csv: cannot create the log file"),

@@ -96,7 +96,7 @@ TEST(ScenarioLoader, StandHoldHasTheDocumentedValues) {
   const Scenario s = config::loadScenario(scenarioDir() + "/stand_hold.yaml");
   EXPECT_EQ(s.name, "stand_hold");
   EXPECT_EQ(s.controller.type, "hold");
-  EXPECT_EQ(s.world.kind, WorldKind::Flat);
+  EXPECT_EQ(s.world.kind, WorldKind::kFlat);
   EXPECT_DOUBLE_EQ(s.duration, 10.0);
   EXPECT_DOUBLE_EQ(s.plant_hz, 1000.0);
   EXPECT_DOUBLE_EQ(s.control_hz, 1000.0);
@@ -113,7 +113,7 @@ TEST(ScenarioLoader, StandHoldHasTheDocumentedValues) {
 TEST(ScenarioLoader, WorldFilesAndOverrides) {
   const Scenario s = config::loadScenario(scenarioDir() + "/stand_scaffold.yaml",
                                           {"duration=2.5", "rates.control_hz=500"});
-  EXPECT_EQ(s.world.kind, WorldKind::Scaffold);
+  EXPECT_EQ(s.world.kind, WorldKind::kScaffold);
   EXPECT_DOUBLE_EQ(s.world.scaffold.width, 0.898);  // sized to TALOS (config/worlds/scaffold.yaml)
   EXPECT_DOUBLE_EQ(s.world.obstacle_friction, 0.5);
   EXPECT_DOUBLE_EQ(s.duration, 2.5);
@@ -147,7 +147,8 @@ TEST(ScenarioLoader, BadFilesNameTheKeyPath) {
       {base + "duration: abc\n", "duration: expected a number, got 'abc'"},
       {base + "duration: -1\n", "duration: expected a positive number"},
       {"robot: nowhere.yaml\ncontroller: {type: hold}\n", "robot: robot configuration not found"},
-      {base + "world: {type: moon}\n", "world.type: unknown world type 'moon'"},
+      {base + "world: {type: moon}\n",
+       "world.type: expected one of flat, scaffold, uneven, guardrail, got 'moon'"},
       {base + "world: {type: scaffold, scaffold: {widht: 1}}\n",
        "world.scaffold.widht: unknown key"},
       {base + "world: no_such_world.yaml\n", "world: world file not found"},

@@ -26,7 +26,7 @@ TEST(WorldBuilders, FlatFloorTopIsZero) {
 
 TEST(WorldBuilders, ScaffoldInnerWidthAndRailHeight) {
   WorldConfig cfg;
-  cfg.kind = WorldKind::Scaffold;
+  cfg.kind = WorldKind::kScaffold;
   const WorldGeometry w = buildWorld(cfg, 0);
   const StaticBox& left = named(w, "guardrail_left");
   const StaticBox& right = named(w, "guardrail_right");
@@ -39,7 +39,7 @@ TEST(WorldBuilders, ScaffoldInnerWidthAndRailHeight) {
 
 TEST(WorldBuilders, UnevenTilesAreSeededAndBounded) {
   WorldConfig cfg;
-  cfg.kind = WorldKind::Uneven;
+  cfg.kind = WorldKind::kUneven;
   cfg.uneven.amplitude = 0.02;
   const WorldGeometry a = buildWorld(cfg, 7), b = buildWorld(cfg, 7), c = buildWorld(cfg, 8);
   ASSERT_EQ(a.boxes.size(), b.boxes.size());
@@ -66,7 +66,7 @@ TEST(WorldBuilders, UnevenTilesAreSeededAndBounded) {
 
 TEST(WorldBuilders, GuardrailPlatePassesThroughThePalmContacts) {
   WorldConfig cfg;
-  cfg.kind = WorldKind::Guardrail;
+  cfg.kind = WorldKind::kGuardrail;
   const WorldGeometry w = buildWorld(cfg, 0);
   const StaticBox& plate = named(w, "slanted_plate");
   const Eigen::Vector3d n = guardrailPlateNormal();
@@ -87,7 +87,7 @@ TEST(WorldBuilders, GuardrailPlatePassesThroughThePalmContacts) {
 
 TEST(WorldBuilders, GuardrailSlopeTurnsThePlateAboutY) {
   WorldConfig cfg;
-  cfg.kind = WorldKind::Guardrail;
+  cfg.kind = WorldKind::kGuardrail;
   cfg.guardrail.slope_deg = 0.0;  // level plate: the surface faces straight up
   cfg.guardrail.contact_z = 1.0;
   const WorldGeometry w = buildWorld(cfg, 0);
@@ -103,7 +103,7 @@ TEST(WorldBuilders, GuardrailSlopeTurnsThePlateAboutY) {
 
 TEST(WorldBuilders, PassagesAreTheGapsBetweenTheObstaclesInnerFaces) {
   WorldConfig cfg;
-  cfg.kind = WorldKind::Scaffold;
+  cfg.kind = WorldKind::kScaffold;
   cfg.scaffold.width = 0.9;
   const WorldGeometry s = buildWorld(cfg, 0);
   ASSERT_EQ(s.passages.size(), 1u);
@@ -117,7 +117,7 @@ TEST(WorldBuilders, PassagesAreTheGapsBetweenTheObstaclesInnerFaces) {
   EXPECT_NEAR(left.friction, cfg.obstacle_friction, 0.0);  // obstacles: their own friction
   EXPECT_NEAR(named(s, "floor").friction, cfg.floor_friction, 0.0);
 
-  cfg.kind = WorldKind::Uneven;
+  cfg.kind = WorldKind::kUneven;
   const WorldGeometry u = buildWorld(cfg, 3);
   ASSERT_EQ(u.passages.size(), 1u);
   const StaticBox& post = named(u, "entrance_post_right");
@@ -136,7 +136,7 @@ TEST(WorldBuilders, PassagesAreTheGapsBetweenTheObstaclesInnerFaces) {
 
 TEST(WorldBuilders, BadParametersNameTheKey) {
   WorldConfig cfg;
-  cfg.kind = WorldKind::Scaffold;
+  cfg.kind = WorldKind::kScaffold;
   cfg.scaffold.width = -1.0;
   try {
     buildWorld(cfg, 0);

@@ -68,8 +68,8 @@ TEST(MeasurementCheck, RejectsEachFaultAndNamesTheCulprit) {
     Fixture f;
     RobotMeasurements m = f.good();
     c.spoil(m);
-    EXPECT_EQ(f.check.check(m), c.fault) << measurementFaultName(c.fault);
-    EXPECT_EQ(f.check.culprit(), c.culprit) << measurementFaultName(c.fault);
+    EXPECT_EQ(f.check.check(m), c.fault) << toString(c.fault);
+    EXPECT_EQ(f.check.culprit(), c.culprit) << toString(c.fault);
   }
 }
 

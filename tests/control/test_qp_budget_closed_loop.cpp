@@ -54,7 +54,7 @@ class InjectedFailure final : public QpSolver {
     if (!fail_) return inner_->solve(qp, warm);
     ++failures;
     if (clock_us_ != nullptr) *clock_us_ += cost_us_;
-    result_.status = QpStatus::numerical_error;
+    result_.status = QpStatus::kNumericalError;
     result_.backend = inner_->backend();
     std::snprintf(result_.message.data(), result_.message.size(), "injected failure");
     return result_;
@@ -75,7 +75,7 @@ class NeverInTime final : public QpSolver {
  public:
   explicit NeverInTime(double& clock_us) : clock_us_(clock_us) {}
   std::string_view name() const override { return "never-in-time"; }
-  QpBackend backend() const override { return QpBackend::ipopt; }
+  QpBackend backend() const override { return QpBackend::kIpopt; }
   void setup(const QpStructure& s, const QpSettings& settings) override {
     limit_us_ = settings.time_limit_us;
     result_.x.setZero(s.num_variables);
@@ -87,8 +87,8 @@ class NeverInTime final : public QpSolver {
   const QpResult& solve(const DenseQp&, WarmStart) override {
     ++calls;
     clock_us_ += limit_us_;
-    result_.status = QpStatus::time_limit;
-    result_.backend = QpBackend::ipopt;
+    result_.status = QpStatus::kTimeLimit;
+    result_.backend = QpBackend::kIpopt;
     return result_;
   }
   int calls = 0;
@@ -171,18 +171,18 @@ TEST(QpBudgetClosedLoop, AnInjectedPrimaryFailureIsAnsweredByIpopt) {
     // The status is that of the tick just run, whose failure flag was set one iteration earlier.
     const bool was_injected = tick > 0 && injectedAt(tick - 1);
     if (tick == 0) continue;
-    ASSERT_TRUE(st.ok()) << "tick " << tick << ": " << safetyReasonName(st.safety) << ", "
+    ASSERT_TRUE(st.ok()) << "tick " << tick << ": " << toString(st.safety) << ", "
                          << stand.wbc->lastQpResult().messageView();
     if (was_injected) {
       ++injected;
       EXPECT_TRUE(st.qp_fallback) << tick;
-      EXPECT_EQ(st.qp_backend, QpBackend::ipopt) << tick;
-      EXPECT_EQ(stand.loggedBackend(), static_cast<double>(QpBackend::ipopt)) << tick;
-      EXPECT_EQ(stand.wbc->lastQpResult().primary_status, QpStatus::numerical_error) << tick;
+      EXPECT_EQ(st.qp_backend, QpBackend::kIpopt) << tick;
+      EXPECT_EQ(stand.loggedBackend(), static_cast<double>(QpBackend::kIpopt)) << tick;
+      EXPECT_EQ(stand.wbc->lastQpResult().primary_status, QpStatus::kNumericalError) << tick;
     } else {
       EXPECT_FALSE(st.qp_fallback) << tick;
-      EXPECT_EQ(st.qp_backend, QpBackend::active_set) << tick;
-      EXPECT_EQ(stand.loggedBackend(), static_cast<double>(QpBackend::active_set)) << tick;
+      EXPECT_EQ(st.qp_backend, QpBackend::kActiveSet) << tick;
+      EXPECT_EQ(stand.loggedBackend(), static_cast<double>(QpBackend::kActiveSet)) << tick;
     }
   }
   const RunSummary s = stand.loop->summary();
@@ -217,8 +217,8 @@ TEST(QpBudgetClosedLoop, AnOverBudgetFallbackEndsInTheSafeCommand) {
     ++injected;
     const TickStatus& st = stand.loop->lastStatus();
     EXPECT_EQ(st.safety, SafetyReason::kQpTimeLimit) << tick;
-    EXPECT_EQ(st.qp_status, QpStatus::time_limit) << stand.wbc->lastQpResult().messageView();
-    EXPECT_EQ(st.qp_backend, QpBackend::none) << tick;
+    EXPECT_EQ(st.qp_status, QpStatus::kTimeLimit) << stand.wbc->lastQpResult().messageView();
+    EXPECT_EQ(st.qp_backend, QpBackend::kNone) << tick;
     EXPECT_TRUE(st.deadline_miss) << tick;
   }
   const RunSummary s = stand.loop->summary();
@@ -258,8 +258,8 @@ TEST(QpBudgetClosedLoop, TheFallbackNeverHoldsTheTickBeyondTheBudget) {
     const TickStatus& st = stand.loop->lastStatus();
     const QpResult& r = stand.wbc->lastQpResult();
     EXPECT_EQ(st.safety, SafetyReason::kQpTimeLimit) << tick;
-    EXPECT_EQ(r.status, QpStatus::time_limit) << r.messageView();
-    EXPECT_EQ(r.primary_status, QpStatus::numerical_error);
+    EXPECT_EQ(r.status, QpStatus::kTimeLimit) << r.messageView();
+    EXPECT_EQ(r.primary_status, QpStatus::kNumericalError);
     EXPECT_TRUE(r.used_fallback);
     EXPECT_EQ(st.qp_solve_us, 400.0) << "the chain's time on its clock: the budget, no more";
     EXPECT_TRUE(st.deadline_miss);

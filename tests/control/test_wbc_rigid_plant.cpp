@@ -60,8 +60,8 @@ TEST_F(WbcRigidPlant, StandsOnThePlanWithFiniteTorquesWithinLimits) {
     ASSERT_EQ(st.safety, SafetyReason::kNone)
         << "tick " << i << ": " << c->lastQpResult().messageView();
     ASSERT_TRUE(st.qp_attempted);
-    ASSERT_EQ(st.qp_status, QpStatus::solved);
-    ASSERT_EQ(st.qp_backend, QpBackend::active_set);
+    ASSERT_EQ(st.qp_status, QpStatus::kSolved);
+    ASSERT_EQ(st.qp_backend, QpBackend::kActiveSet);
     ASSERT_TRUE(tau_.allFinite());
     ASSERT_TRUE((tau_.cwiseAbs().array() <= limits.array() + 1e-9).all());
     plant_->step(tau_, 1e-3);
@@ -149,9 +149,9 @@ TEST_F(WbcRigidPlant, BothSolversFailingGivesTheSafeCommand) {
   const TickStatus st = c->update(measurements_, out_);
   EXPECT_EQ(st.safety, SafetyReason::kQpFailed);
   EXPECT_TRUE(st.qp_attempted);
-  EXPECT_NE(st.qp_status, QpStatus::solved);
+  EXPECT_NE(st.qp_status, QpStatus::kSolved);
   EXPECT_TRUE(st.qp_fallback);
-  EXPECT_EQ(st.qp_backend, QpBackend::none) << c->lastQpResult().messageView();
+  EXPECT_EQ(st.qp_backend, QpBackend::kNone) << c->lastQpResult().messageView();
   EXPECT_TRUE(tau_.allFinite());
   EXPECT_TRUE((tau_.cwiseAbs().array() <= setup_->model.effortLimits().array()).all());
 }

@@ -16,7 +16,7 @@ int main() {
   qp.b_eq << 1.0;
   const auto solver = mcid::makeQpSolver("active-set");
   solver->setup(mcid::QpStructure::dense(2, 1, 0), mcid::QpSettings{});
-  const mcid::QpResult& result = solver->solve(qp, mcid::WarmStart::none);
+  const mcid::QpResult& result = solver->solve(qp, mcid::WarmStart::kNone);
   std::cout << "solver only: " << solver->name() << " x = " << result.x.transpose() << "\n";
   // Solution: x = (0, 1).
   return result.solved() && std::abs(result.x[0]) < 1e-9 && std::abs(result.x[1] - 1.0) < 1e-9 ? 0

@@ -209,7 +209,7 @@ TEST(MeshPaths, PackageUrisResolveUpwardsOrFromTheConfiguration) {
 
 TEST(MeshCollisionPoints, ScaleAppliedAndLinkNamedInErrors) {
   CollisionShape s;
-  s.kind = CollisionShape::Kind::Mesh;
+  s.kind = CollisionShape::Kind::kMesh;
   s.link = "forearm";
   s.mesh_file = "package://p/hull_me.obj";
   s.mesh_scale = Eigen::Vector3d(1, 2, 3);
@@ -243,7 +243,7 @@ TEST(MeshReaders, Jvrc1CollisionMeshesHaveTheShippedHulls) {
   int meshes = 0;
   for (const Body& body : model.bodies()) {
     for (const CollisionShape& s : body.collisions) {
-      ASSERT_EQ(s.kind, CollisionShape::Kind::Mesh);
+      ASSERT_EQ(s.kind, CollisionShape::Kind::kMesh);
       const auto vertices = meshCollisionPoints(s, jvrc1Urdf(), {});
       const std::string stem = fs::path(s.mesh_file).stem().string();
       const auto hull = readPointsFile(folder + "convex/jvrc1/" + stem + "-ch.txt");

@@ -88,7 +88,7 @@ TEST_F(Talos, JointOrderIsDepthFirstWithChildrenInJointNameOrder) {
 
 TEST_F(Talos, LimitsAsInTheUrdf) {
   const Joint& elbow = model_->joint(model_->jointIndex("arm_left_4_joint"));
-  EXPECT_EQ(elbow.type, JointType::Revolute);
+  EXPECT_EQ(elbow.type, JointType::kRevolute);
   EXPECT_DOUBLE_EQ(elbow.lower, -2.234021442552742);
   EXPECT_DOUBLE_EQ(elbow.upper, -0.003490658503988659);
   EXPECT_DOUBLE_EQ(elbow.effort_limit, 70.0);
@@ -126,7 +126,7 @@ TEST_F(Talos, SolePlateBottomFaceIsTheSoleFrame) {
   const Frame& sole = model_->frame(model_->frameIndex("left_sole_link"));
   bool found = false;
   for (const CollisionShape& s : foot.collisions) {
-    if (s.kind != CollisionShape::Kind::Box || std::abs(s.box_size.z() - 0.030) > 1e-9) continue;
+    if (s.kind != CollisionShape::Kind::kBox || std::abs(s.box_size.z() - 0.030) > 1e-9) continue;
     found = true;
     EXPECT_TRUE(
         nearAbs(s.box_size, Eigen::Vector3d(0.2208, 0.1344, 0.030), 1e-4));  // README rounds
@@ -162,12 +162,12 @@ TEST(MixedChain, JointsAxesAndLimits) {
   EXPECT_EQ(model.nq(), 12);
   EXPECT_EQ(model.nv(), 11);
   const Joint& slider = model.joint(model.jointIndex("slider"));
-  EXPECT_EQ(slider.type, JointType::Prismatic);
+  EXPECT_EQ(slider.type, JointType::kPrismatic);
   EXPECT_TRUE(nearAbs(slider.axis, Eigen::Vector3d(1, 1, 0.5) / 1.5, 1e-15));
   EXPECT_DOUBLE_EQ(slider.lower, -0.3);
   EXPECT_DOUBLE_EQ(slider.upper, 0.4);
   const Joint& spin = model.joint(model.jointIndex("spin"));
-  EXPECT_EQ(spin.type, JointType::Revolute);
+  EXPECT_EQ(spin.type, JointType::kRevolute);
   EXPECT_TRUE(spin.continuous);
   EXPECT_TRUE(std::isinf(spin.lower) && spin.lower < 0);
   EXPECT_TRUE(std::isinf(spin.upper) && spin.upper > 0);
@@ -218,10 +218,10 @@ TEST(MixedChain, CollisionShapesInTheBodyFrame) {
   const Model model = buildModelFromUrdf(testUrdf("mixed_chain.urdf"));
   const Body& wheel = model.body(model.bodyIndex("wheel"));
   ASSERT_EQ(wheel.collisions.size(), 2u);
-  EXPECT_EQ(wheel.collisions[0].kind, CollisionShape::Kind::Cylinder);
+  EXPECT_EQ(wheel.collisions[0].kind, CollisionShape::Kind::kCylinder);
   EXPECT_DOUBLE_EQ(wheel.collisions[0].radius, 0.1);
   EXPECT_DOUBLE_EQ(wheel.collisions[0].length, 0.03);
-  EXPECT_EQ(wheel.collisions[1].kind, CollisionShape::Kind::Sphere);
+  EXPECT_EQ(wheel.collisions[1].kind, CollisionShape::Kind::kSphere);
   EXPECT_EQ(wheel.collisions[1].link, "weight");
   const Transform expected = pose(0.2, 0, 0, 0, 0.7, 0) * pose(0.05, 0, 0, 0, 0, 0);
   EXPECT_TRUE(nearAbs(wheel.collisions[1].placement.translation, expected.translation, 1e-15));
@@ -233,7 +233,7 @@ TEST(MixedChain, CollisionShapesInTheBodyFrame) {
 TEST(MixedChain, FixedBaseOption) {
   const Model model = buildModelFromUrdf(testUrdf("mixed_chain.urdf"), {.floating_base = false});
   EXPECT_FALSE(model.hasFloatingBase());
-  EXPECT_EQ(model.body(0).joint.type, JointType::Fixed);
+  EXPECT_EQ(model.body(0).joint.type, JointType::kFixed);
   EXPECT_EQ(model.nq(), 5);
   EXPECT_EQ(model.nv(), 5);
   EXPECT_EQ(model.joint(0).q_index, 0);
@@ -274,13 +274,13 @@ TEST(ModelTree, SubtreesAreContiguousAndParentsComeFirst) {
 TEST(ModelConstruction, RejectsInconsistentDescriptions) {
   Body root;
   root.name = "root";
-  root.joint.type = JointType::Free;
+  root.joint.type = JointType::kFree;
   root.inertia = {1.0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()};
   Body child = root;
   child.name = "child";
   child.parent = 0;
   child.joint.name = "j";
-  child.joint.type = JointType::Revolute;
+  child.joint.type = JointType::kRevolute;
   EXPECT_NO_THROW(Model("ok", {root, child}, {}));
   Body bad_parent = child;
   bad_parent.parent = 1;

@@ -30,7 +30,7 @@ LpProblem textbook() {
   p.col_lower = Eigen::Vector2d::Zero();
   p.col_upper = Eigen::Vector2d::Constant(kLpInfinity);
   p.objective = Eigen::Vector2d(1, 1);
-  p.sense = LpSense::maximize;
+  p.sense = LpSense::kMaximize;
   return p;
 }
 
@@ -46,15 +46,15 @@ TEST_P(LpBackends, SolvesTheTextbookLp) {
   LpSolver& lp = *solver;
   lp.setup(textbook());
   const LpResult& r = lp.solve();
-  ASSERT_EQ(r.status, LpStatus::optimal);
+  ASSERT_EQ(r.status, LpStatus::kOptimal);
   EXPECT_TRUE(nearAbs(r.x, Eigen::Vector2d(1.6, 1.2), 1e-12));
   EXPECT_NEAR(r.objective_value, 2.8, 1e-12);
   // New objective, warm-started: min x − y → (0, 2).
-  lp.setObjective(Eigen::Vector2d(1, -1), LpSense::minimize);
-  EXPECT_EQ(lp.solve().status, LpStatus::optimal);
+  lp.setObjective(Eigen::Vector2d(1, -1), LpSense::kMinimize);
+  EXPECT_EQ(lp.solve().status, LpStatus::kOptimal);
   EXPECT_TRUE(nearAbs(lp.solve().x, Eigen::Vector2d(0, 2), 1e-12));
   // Fix x = 1 by its bounds: max x + y → y = 1.5.
-  lp.setObjective(Eigen::Vector2d(1, 1), LpSense::maximize);
+  lp.setObjective(Eigen::Vector2d(1, 1), LpSense::kMaximize);
   lp.setColumnBounds(0, 1.0, 1.0);
   EXPECT_TRUE(nearAbs(lp.solve().x, Eigen::Vector2d(1, 1.5), 1e-12));
   lp.setRowBounds(0, -kLpInfinity, 2.0);  // x + 2y ≤ 2
@@ -75,18 +75,18 @@ TEST_P(LpBackends, ReportsInfeasibleAndUnbounded) {
   p.row_upper[2] = 4.0;
   const auto lp = make();
   lp->setup(p);
-  EXPECT_EQ(lp->solve().status, LpStatus::infeasible);
+  EXPECT_EQ(lp->solve().status, LpStatus::kInfeasible);
   LpProblem q = textbook();
   q.A << -1, 2, -3, 1;  // nothing bounds x from above any more
   const auto lp2 = make();
   lp2->setup(q);
-  EXPECT_EQ(lp2->solve().status, LpStatus::unbounded);
+  EXPECT_EQ(lp2->solve().status, LpStatus::kUnbounded);
 }
 
 TEST_P(LpBackends, BadInputIsRejected) {
   const auto solver = make();
   LpSolver& lp = *solver;
-  EXPECT_EQ(lp.solve().status, LpStatus::not_set_up);
+  EXPECT_EQ(lp.solve().status, LpStatus::kNotSetUp);
   LpProblem p = textbook();
   p.objective.resize(3);
   EXPECT_THROW(lp.setup(p), InputError);
@@ -106,7 +106,7 @@ TEST_P(LpBackends, BadInputIsRejected) {
   }
   lp.setup(textbook());
   EXPECT_THROW(lp.setColumnBounds(5, 0, 1), InputError);
-  EXPECT_THROW(lp.setObjective(Eigen::Vector3d(1, 1, 1), LpSense::minimize), InputError);
+  EXPECT_THROW(lp.setObjective(Eigen::Vector3d(1, 1, 1), LpSense::kMinimize), InputError);
 }
 
 // Oracle: the optimum of a bounded 2-D LP is at a vertex, the intersection of two active
@@ -124,7 +124,7 @@ TEST_P(LpBackends, RandomLpsMatchVertexEnumeration) {
     p.col_lower = Eigen::Vector2d::Constant(-10);
     p.col_upper = Eigen::Vector2d::Constant(10);
     p.objective = rng.uniformVector(2);
-    p.sense = LpSense::maximize;
+    p.sense = LpSense::kMaximize;
     // All constraints as a·x ≤ b, the box included.
     Eigen::MatrixXd G(m + 4, 2);
     Eigen::VectorXd h(m + 4);
@@ -141,7 +141,7 @@ TEST_P(LpBackends, RandomLpsMatchVertexEnumeration) {
       }
     warm.setup(p);
     const LpResult& r = warm.solve();
-    ASSERT_EQ(r.status, LpStatus::optimal) << trial;
+    ASSERT_EQ(r.status, LpStatus::kOptimal) << trial;
     EXPECT_NEAR(r.objective_value, best, 1e-9) << trial;
     EXPECT_LE((G * r.x - h).maxCoeff(), 1e-9);
   }
@@ -149,10 +149,10 @@ TEST_P(LpBackends, RandomLpsMatchVertexEnumeration) {
 
 INSTANTIATE_TEST_SUITE_P(Backends,
                          LpBackends,
-                         ::testing::Values(LpBackend::glpk, LpBackend::dense_simplex),
+                         ::testing::Values(LpBackend::kGlpk, LpBackend::kDenseSimplex),
                          [](const auto& info) {
-                           return info.param == LpBackend::glpk ? std::string("glpk")
-                                                                : std::string("dense_simplex");
+                           return info.param == LpBackend::kGlpk ? std::string("glpk")
+                                                                 : std::string("dense_simplex");
                          });
 
 namespace {
@@ -236,7 +236,7 @@ LpProblem randomLp(SeededRng& rng, LpClass kind) {
     }
   }
   p.objective = rng.uniformVector(n);
-  p.sense = rng.uniform() < 0.0 ? LpSense::minimize : LpSense::maximize;
+  p.sense = rng.uniform() < 0.0 ? LpSense::kMinimize : LpSense::kMaximize;
   if (kind == LpClass::unbounded) {
     // A free column that no row sees, priced: the objective runs away along it.
     const int j = unseen;
@@ -281,7 +281,7 @@ void expectAgreement(const LpResult& dense,
                      const LpProblem& p,
                      const std::string& what) {
   ASSERT_EQ(toString(dense.status), toString(glpk.status)) << what;
-  if (glpk.status != LpStatus::optimal) return;
+  if (glpk.status != LpStatus::kOptimal) return;
   EXPECT_NEAR(dense.objective_value, glpk.objective_value,
               1e-8 * (1.0 + std::abs(glpk.objective_value)))
       << what;
@@ -311,16 +311,16 @@ TEST(DenseSimplexLpSolver, AgreesWithGlpkOnRandomLpClasses) {
       const LpResult& rd = dense.solve();
       const LpResult& rg = glpk.solve();
       expectAgreement(rd, rg, p, what + " cold");
-      const int bucket = rg.status == LpStatus::optimal      ? 0
-                         : rg.status == LpStatus::infeasible ? 1
-                                                             : 2;
+      const int bucket = rg.status == LpStatus::kOptimal      ? 0
+                         : rg.status == LpStatus::kInfeasible ? 1
+                                                              : 2;
       ++counts[static_cast<int>(kind)][bucket];
       for (int k = 0; k < 6; ++k) {
         const int n = static_cast<int>(p.A.cols()), m = static_cast<int>(p.A.rows());
         const std::string step = what + " warm step " + std::to_string(k);
         if (k % 3 == 0 || m == 0) {
           p.objective = rng.uniformVector(n);
-          p.sense = k % 2 == 0 ? LpSense::maximize : LpSense::minimize;
+          p.sense = k % 2 == 0 ? LpSense::kMaximize : LpSense::kMinimize;
           dense.setObjective(p.objective, p.sense);
           glpk.setObjective(p.objective, p.sense);
         } else if (k % 3 == 1) {
@@ -368,11 +368,11 @@ TEST(DenseSimplexLpSolver, LongWarmSequencesMatchGlpk) {
   int pivots = 0;
   for (int k = 0; k < 300; ++k) {
     p.objective = rng.uniformVector(p.A.cols());
-    dense.setObjective(p.objective, LpSense::maximize);
-    glpk.setObjective(p.objective, LpSense::maximize);
+    dense.setObjective(p.objective, LpSense::kMaximize);
+    glpk.setObjective(p.objective, LpSense::kMaximize);
     const LpResult& rd = dense.solve();
     pivots += rd.iterations;
-    ASSERT_EQ(rd.status, LpStatus::optimal) << k;
+    ASSERT_EQ(rd.status, LpStatus::kOptimal) << k;
     expectAgreement(rd, glpk.solve(), p, "step " + std::to_string(k));
   }
   EXPECT_GT(pivots, 300);  // enough pivots to pass several tableau rebuilds
@@ -396,9 +396,9 @@ TEST(DenseSimplexLpSolver, SolvesAllocateNothing) {
   int optimal = 0, pivots = 0;
   AllocationCounter count;
   for (const Eigen::VectorXd& c : objectives) {
-    dense.setObjective(c, LpSense::minimize);
+    dense.setObjective(c, LpSense::kMinimize);
     const LpResult& r = dense.solve();
-    optimal += r.status == LpStatus::optimal;
+    optimal += r.status == LpStatus::kOptimal;
     pivots += r.iterations;
   }
   dense.setColumnBounds(0, 5.0, 6.0);
@@ -409,8 +409,8 @@ TEST(DenseSimplexLpSolver, SolvesAllocateNothing) {
   EXPECT_EQ(count.allocations(), 0u);
   EXPECT_EQ(optimal, 100);
   EXPECT_GT(pivots, 100);
-  EXPECT_NE(moved, LpStatus::numerical_error);
-  EXPECT_EQ(impossible, LpStatus::infeasible);
+  EXPECT_NE(moved, LpStatus::kNumericalError);
+  EXPECT_EQ(impossible, LpStatus::kInfeasible);
 }
 
 }  // namespace mcid::test

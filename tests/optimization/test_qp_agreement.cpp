@@ -34,10 +34,10 @@ TEST(QpAgreement, RandomQpsBothBackendsAgreeAndSatisfyKkt) {
     const auto s = QpStructure::dense(n, m_eq, m_in);
     as.setup(s, QpSettings{});
     ip.setup(s, QpSettings{});
-    const QpResult& ra = as.solve(qp, WarmStart::none);
-    const QpResult& ri = ip.solve(qp, WarmStart::none);
-    ASSERT_EQ(ra.status, QpStatus::solved) << "trial " << trial << ": " << ra.messageView();
-    ASSERT_EQ(ri.status, QpStatus::solved) << "trial " << trial << ": " << ri.messageView();
+    const QpResult& ra = as.solve(qp, WarmStart::kNone);
+    const QpResult& ri = ip.solve(qp, WarmStart::kNone);
+    ASSERT_EQ(ra.status, QpStatus::kSolved) << "trial " << trial << ": " << ra.messageView();
+    ASSERT_EQ(ri.status, QpStatus::kSolved) << "trial " << trial << ": " << ri.messageView();
     const double gap = relativeGap(ra.objective, ri.objective);
     worst_gap = std::max(worst_gap, gap);
     worst_kkt_as = std::max({worst_kkt_as, ra.kkt.primal, ra.kkt.dual, ra.kkt.complementarity});
@@ -79,10 +79,10 @@ TEST_P(ControllerSequence, BackendsAgreeAndWarmStartGivesColdAnswers) {
   double worst_gap = 0.0, worst_warm_cold = 0.0, worst_kkt = 0.0, worst_x = 0.0;
   for (int tick = 0; tick < 30; ++tick, seq.advance()) {
     const DenseQp& qp = seq.qp();
-    const QpResult& rw = warm.solve(qp, WarmStart::from_previous);
-    const QpResult& rc = cold.solve(qp, WarmStart::none);
-    ASSERT_EQ(rw.status, QpStatus::solved) << "tick " << tick << ": " << rw.messageView();
-    ASSERT_EQ(rc.status, QpStatus::solved) << "tick " << tick << ": " << rc.messageView();
+    const QpResult& rw = warm.solve(qp, WarmStart::kFromPrevious);
+    const QpResult& rc = cold.solve(qp, WarmStart::kNone);
+    ASSERT_EQ(rw.status, QpStatus::kSolved) << "tick " << tick << ": " << rw.messageView();
+    ASSERT_EQ(rc.status, QpStatus::kSolved) << "tick " << tick << ": " << rc.messageView();
     // Warm-started answers are the cold ones: x to 1e-7 relative, objective to 1e-9.
     EXPECT_TRUE(nearRel(rw.x, rc.x, 1e-7)) << "tick " << tick;
     worst_warm_cold = std::max(worst_warm_cold, relativeGap(rw.objective, rc.objective));
@@ -92,8 +92,8 @@ TEST_P(ControllerSequence, BackendsAgreeAndWarmStartGivesColdAnswers) {
     EXPECT_LE(rw.kkt.dual, 1e-8) << "tick " << tick;
     EXPECT_LE(rw.kkt.complementarity, 1e-8) << "tick " << tick;
     if (tick % 10 == 0) {
-      const QpResult& ri = ipopt.solve(qp, WarmStart::none);
-      ASSERT_EQ(ri.status, QpStatus::solved) << "tick " << tick << ": " << ri.messageView();
+      const QpResult& ri = ipopt.solve(qp, WarmStart::kNone);
+      ASSERT_EQ(ri.status, QpStatus::kSolved) << "tick " << tick << ": " << ri.messageView();
       const double gap = relativeGap(rw.objective, ri.objective);
       worst_gap = std::max(worst_gap, gap);
       worst_x = std::max(
@@ -110,7 +110,7 @@ TEST_P(ControllerSequence, BackendsAgreeAndWarmStartGivesColdAnswers) {
   }
   if (param.hands_fixed) {
     // A cold solve eliminates exactly the 32 fixed hand generators: n_effective = 68.
-    cold.solve(seq.qp(), WarmStart::none);
+    cold.solve(seq.qp(), WarmStart::kNone);
     EXPECT_EQ(cold.lastFreeVariables(), 68);
   }
   std::printf(
@@ -135,10 +135,10 @@ TEST(QpAgreement, WarmStartSurvivesContactsComingAndGoing) {
       qp.lb.tail(32).setZero();
       qp.ub.tail(32).setZero();
     }
-    const QpResult& rw = warm.solve(qp, WarmStart::from_previous);
-    const QpResult& rc = cold.solve(qp, WarmStart::none);
+    const QpResult& rw = warm.solve(qp, WarmStart::kFromPrevious);
+    const QpResult& rc = cold.solve(qp, WarmStart::kNone);
     if (!rc.solved()) continue;  // fixing the hands can make a tick infeasible; then so is warm
-    ASSERT_EQ(rw.status, QpStatus::solved) << "tick " << tick << ": " << rw.messageView();
+    ASSERT_EQ(rw.status, QpStatus::kSolved) << "tick " << tick << ": " << rw.messageView();
     EXPECT_TRUE(nearRel(rw.x, rc.x, 1e-7)) << "tick " << tick;
     if (hands_off) {
       EXPECT_EQ(rw.x.tail(32).cwiseAbs().maxCoeff(), 0.0);
@@ -170,7 +170,7 @@ ControllerQpOptions illConditioned(int contacts, unsigned seed, double factored_
   ControllerQpOptions o;
   o.contacts = contacts;
   o.seed = seed;
-  o.tasks = ControllerQpTasks::random_sparse;
+  o.tasks = ControllerQpTasks::kRandomSparse;
   o.factored_weight = factored_weight;
   return o;
 }
@@ -191,10 +191,10 @@ TEST_P(IllConditioned, InHouseSolverAgreesWithIpoptAndWithTheQuadPrecisionOptimu
     IpoptSolver ipopt;
     as.setup(seq.structure(), QpSettings{});
     ipopt.setup(seq.structure(), QpSettings{});
-    const QpResult ra = as.solve(qp, WarmStart::none);
-    const QpResult& ri = ipopt.solve(qp, WarmStart::none);
-    ASSERT_EQ(ra.status, QpStatus::solved) << "seed " << seed << ": " << ra.messageView();
-    ASSERT_EQ(ri.status, QpStatus::solved) << "seed " << seed << ": " << ri.messageView();
+    const QpResult ra = as.solve(qp, WarmStart::kNone);
+    const QpResult& ri = ipopt.solve(qp, WarmStart::kNone);
+    ASSERT_EQ(ra.status, QpStatus::kSolved) << "seed " << seed << ": " << ra.messageView();
+    ASSERT_EQ(ri.status, QpStatus::kSolved) << "seed " << seed << ": " << ri.messageView();
     // The exact optimum at the active set the in-house solver found, in quad precision: it is
     // optimal there (so the active set is right), and both backends are near it.
     const QuadOracle exact = quadOptimumAtActiveSet(qp, ra);
@@ -226,10 +226,10 @@ TEST_P(IllConditioned, WarmStartedSequenceGivesTheColdAnswers) {
   cold.setup(seq.structure(), QpSettings{});
   double worst = 0.0;
   for (int tick = 0; tick < 25; ++tick, seq.advance()) {
-    const QpResult& rw = warm.solve(seq.qp(), WarmStart::from_previous);
-    const QpResult& rc = cold.solve(seq.qp(), WarmStart::none);
-    ASSERT_EQ(rw.status, QpStatus::solved) << "tick " << tick << ": " << rw.messageView();
-    ASSERT_EQ(rc.status, QpStatus::solved) << "tick " << tick << ": " << rc.messageView();
+    const QpResult& rw = warm.solve(seq.qp(), WarmStart::kFromPrevious);
+    const QpResult& rc = cold.solve(seq.qp(), WarmStart::kNone);
+    ASSERT_EQ(rw.status, QpStatus::kSolved) << "tick " << tick << ": " << rw.messageView();
+    ASSERT_EQ(rc.status, QpStatus::kSolved) << "tick " << tick << ": " << rc.messageView();
     EXPECT_TRUE(nearRel(rw.x, rc.x, 1e-7)) << "tick " << tick;
     EXPECT_LE(relativeGap(rw.objective, rc.objective), 1e-9) << "tick " << tick;
     worst = std::max(worst, relativeTo(rw.x, rc.x));
@@ -256,15 +256,15 @@ TEST_P(IllConditioned, RoutesComparedOnTheExactProblem) {
     ControllerQpSequence exact_seq(illConditioned(contacts, seed, 0.0));
     ActiveSetSolver reference;
     reference.setup(exact_seq.structure(), QpSettings{});
-    const QpResult r0 = reference.solve(exact_seq.qp(), WarmStart::none);
-    ASSERT_EQ(r0.status, QpStatus::solved) << r0.messageView();
+    const QpResult r0 = reference.solve(exact_seq.qp(), WarmStart::kNone);
+    ASSERT_EQ(r0.status, QpStatus::kSolved) << r0.messageView();
     const QuadOracle exact = quadOptimumAtActiveSet(exact_seq.qp(), r0);
     ASSERT_TRUE(exact.optimal) << "seed " << seed << ": " << exact.why;
     for (Route& route : routes) {
       ControllerQpSequence seq(illConditioned(contacts, seed, route.factored_weight));
       ActiveSetSolver solver;
       solver.setup(seq.structure(), QpSettings{});
-      const QpResult& r = solver.solve(seq.qp(), WarmStart::none);
+      const QpResult& r = solver.solve(seq.qp(), WarmStart::kNone);
       if (!r.solved()) {
         ++route.failures;
         continue;

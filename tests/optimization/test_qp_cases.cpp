@@ -29,7 +29,7 @@ double tolFor(const std::string& solver) { return solver == "ipopt" ? 1e-6 : 1e-
 class QpCases : public ::testing::TestWithParam<std::string> {
  protected:
   const QpResult& solve(const DenseQp& qp,
-                        WarmStart warm = WarmStart::none,
+                        WarmStart warm = WarmStart::kNone,
                         QpSettings settings = {}) {
     if (!solver_) {
       solver_ = makeQpSolver(GetParam());
@@ -57,7 +57,7 @@ TEST_P(QpCases, EqualityOnly) {
   qp.A_eq << 1, 1;
   qp.b_eq << 1;
   const auto& r = solve(qp);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_TRUE(nearAbs(r.x, Vector2d(0.5, 0.5), tol()));
   EXPECT_NEAR(r.y_eq[0], -0.5, tol());
   EXPECT_NEAR(r.objective, 0.25, tol());
@@ -72,7 +72,7 @@ TEST_P(QpCases, ActiveBounds) {
   qp.lb.setZero();
   qp.ub.setOnes();
   const auto& r = solve(qp);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_TRUE(nearAbs(r.x, Vector2d(1, 0), tol()));
   EXPECT_TRUE(nearAbs(r.y_bounds, Vector2d(1, -3), 10 * tol()));
   expectKkt(r, 1e-8);
@@ -87,7 +87,7 @@ TEST_P(QpCases, TwoSidedRowsActiveOnEitherSide) {
   qp.ub_A << 1, 2;
   qp.g << -3, -3;
   const auto& up = solve(qp);
-  ASSERT_EQ(up.status, QpStatus::solved) << up.messageView();
+  ASSERT_EQ(up.status, QpStatus::kSolved) << up.messageView();
   EXPECT_TRUE(nearAbs(up.x, Vector2d(1, 1), tol()));
   EXPECT_NEAR(up.y_A[1], 2.0, 10 * tol());
   EXPECT_NEAR(up.y_A[0], 0.0, 10 * tol());
@@ -95,7 +95,7 @@ TEST_P(QpCases, TwoSidedRowsActiveOnEitherSide) {
   // Target (−3, −3): lower side of row 1, x = (0, 0), y₁ = −3.
   qp.g << 3, 3;
   const auto& lo = solve(qp);
-  ASSERT_EQ(lo.status, QpStatus::solved) << lo.messageView();
+  ASSERT_EQ(lo.status, QpStatus::kSolved) << lo.messageView();
   EXPECT_TRUE(nearAbs(lo.x, Vector2d(0, 0), tol()));
   EXPECT_NEAR(lo.y_A[1], -3.0, 10 * tol());
   expectKkt(lo, 1e-8);
@@ -109,7 +109,7 @@ TEST_P(QpCases, RedundantEqualityRows) {
   qp.A_eq << 1, 1, 0, 0, 1, 1, 0, 0, 2, 2, 0, 0;
   qp.b_eq << 1, 1, 2;
   const auto& r = solve(qp);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_TRUE(nearAbs(r.x, Eigen::Vector4d(0.5, 0.5, 0, 0), tol()));
   EXPECT_NEAR(r.y_eq[0] + r.y_eq[1] + 2 * r.y_eq[2], -0.5, 10 * tol());
   expectKkt(r, 1e-8);
@@ -123,7 +123,7 @@ TEST_P(QpCases, MoreRedundantEqualitiesThanVariables) {
   qp.A_eq << 1, 1, 1, 1, 2, 2;
   qp.b_eq << 1, 1, 2;
   const auto& r = solve(qp);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_TRUE(nearAbs(r.x, Vector2d(0.5, 0.5), tol()));
   EXPECT_NEAR(r.y_eq[0] + r.y_eq[1] + 2 * r.y_eq[2], -0.5, 10 * tol());
   expectKkt(r, 1e-8);
@@ -135,7 +135,7 @@ TEST_P(QpCases, InconsistentRedundantEqualitiesAreInfeasible) {
   qp.A_eq << 1, 1, 1, 1;
   qp.b_eq << 1, 2;
   const auto& r = solve(qp);
-  EXPECT_EQ(r.status, QpStatus::infeasible) << r.messageView();
+  EXPECT_EQ(r.status, QpStatus::kInfeasible) << r.messageView();
 }
 
 TEST_P(QpCases, RankDeficientLeastSquaresHeldByRegularisation) {
@@ -151,7 +151,7 @@ TEST_P(QpCases, RankDeficientLeastSquaresHeldByRegularisation) {
   DenseQp qp = problem.makeDenseQp();
   problem.form(qp);
   const auto& r = solve(qp);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   const double expected = 2.0 / (2.0 + 1e-6);
   EXPECT_TRUE(nearAbs(r.x, Vector2d(expected, expected), GetParam() == "ipopt" ? 1e-6 : 1e-9));
   // eq. 14's objective: residual ½(2 − 2·expected)² plus ½γ|x|².
@@ -168,7 +168,7 @@ TEST_P(QpCases, PrimalInfeasible) {
   qp.lb << 1, 0;
   const auto& r = solve(qp);
   // Ipopt alone may stop at its iteration cap here; its phase-1 LP then certifies infeasibility.
-  EXPECT_EQ(r.status, QpStatus::infeasible) << toString(r.status) << ": " << r.messageView();
+  EXPECT_EQ(r.status, QpStatus::kInfeasible) << toString(r.status) << ": " << r.messageView();
 }
 
 // Controller-shaped QPs (n = 68 and 100) with a fault each backend must name truly.
@@ -202,11 +202,11 @@ TEST_P(ControllerFaults, RedundantEqualityRowsAreSolvedWithoutRunningToTheCap) {
   qp.b_eq << plain.b_eq, plain.b_eq, plain.b_eq.sum();
   QpSettings settings;
   auto reference = solverFor(plain, settings);
-  const QpResult expected = reference->solve(plain, WarmStart::none);
-  ASSERT_EQ(expected.status, QpStatus::solved) << expected.messageView();
+  const QpResult expected = reference->solve(plain, WarmStart::kNone);
+  ASSERT_EQ(expected.status, QpStatus::kSolved) << expected.messageView();
   auto solver = solverFor(qp, settings);
-  const QpResult& r = solver->solve(qp, WarmStart::none);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  const QpResult& r = solver->solve(qp, WarmStart::kNone);
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_LT(r.iterations, std::get<0>(GetParam()) == "ipopt" ? settings.ipopt_max_iterations / 2
                                                              : settings.max_iterations / 2);
   EXPECT_TRUE(nearRel(r.x, expected.x, 1e-7));
@@ -231,8 +231,8 @@ TEST_P(ControllerFaults, InconsistentDuplicateEqualityIsInfeasible) {
   qp.A_eq << plain.A_eq, plain.A_eq.row(2);
   qp.b_eq << plain.b_eq, plain.b_eq[2] + 50.0;  // the same row, 50 N apart
   auto solver = solverFor(qp);
-  const QpResult& r = solver->solve(qp, WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::infeasible) << r.messageView();
+  const QpResult& r = solver->solve(qp, WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kInfeasible) << r.messageView();
 }
 
 TEST_P(ControllerFaults, ForceBeyondWhatTheDynamicsAllowIsInfeasible) {
@@ -242,8 +242,8 @@ TEST_P(ControllerFaults, ForceBeyondWhatTheDynamicsAllowIsInfeasible) {
   qp.lb[40] = 1e6;
   qp.ub[40] = 2e6;
   auto solver = solverFor(qp);
-  const QpResult& r = solver->solve(qp, WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::infeasible) << r.messageView();
+  const QpResult& r = solver->solve(qp, WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kInfeasible) << r.messageView();
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends,
@@ -273,7 +273,7 @@ TEST_P(QpCases, DegenerateVertexDoesNotCycle) {
   qp.A_eq << 0, 0, 1;  // x₂ = 0: also implied by rows 5 and 6 at the optimum
   qp.b_eq << 0;
   const auto& r = solve(qp);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_TRUE(nearAbs(r.x, Vector3d::Zero(), GetParam() == "ipopt" ? 1e-6 : 1e-12));
   expectKkt(r, 1e-8);
   if (GetParam() == "active-set") {
@@ -288,13 +288,13 @@ TEST_P(QpCases, UpdateThenResolve) {
   qp.A << 1, 1;
   qp.ub_A << 1;
   qp.g << -2, -2;
-  const auto& first = solve(qp, WarmStart::from_previous);
-  ASSERT_EQ(first.status, QpStatus::solved);
+  const auto& first = solve(qp, WarmStart::kFromPrevious);
+  ASSERT_EQ(first.status, QpStatus::kSolved);
   EXPECT_TRUE(nearAbs(first.x, Vector2d(0.5, 0.5), tol()));
   qp.g << -2, 0;  // target (2, 0): x₀ + x₁ ≤ 1 still active → x = (1.5, −0.5)...
   qp.lb << -kQpInfinity, 0;  // ...but x₁ ≥ 0 now → x = (1, 0)
-  const auto& second = solve(qp, WarmStart::from_previous);
-  ASSERT_EQ(second.status, QpStatus::solved) << second.messageView();
+  const auto& second = solve(qp, WarmStart::kFromPrevious);
+  ASSERT_EQ(second.status, QpStatus::kSolved) << second.messageView();
   EXPECT_TRUE(nearAbs(second.x, Vector2d(1, 0), tol()));
   expectKkt(second, 1e-8);
 }
@@ -308,7 +308,7 @@ TEST_P(QpCases, FixedVariablesAreHeldExactly) {
   qp.b_eq << 1;
   qp.lb[2] = qp.ub[2] = 2.0;
   const auto& r = solve(qp);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_DOUBLE_EQ(r.x[2], 2.0);
   EXPECT_TRUE(nearAbs(r.x.head(2), Vector2d(0.5, 0.5), tol()));
   EXPECT_NEAR(r.y_bounds[2], -2.0, 10 * tol());
@@ -320,7 +320,7 @@ TEST_P(QpCases, NanInputIsRejectedWithTheCulpritNamed) {
   qp.H.setIdentity();
   qp.g[1] = std::numeric_limits<double>::quiet_NaN();
   const auto& r = solve(qp);
-  EXPECT_EQ(r.status, QpStatus::invalid_input);
+  EXPECT_EQ(r.status, QpStatus::kInvalidInput);
   EXPECT_NE(r.messageView().find("g[1]"), std::string_view::npos) << r.messageView();
 }
 
@@ -330,7 +330,7 @@ TEST_P(QpCases, EmptyBoundsAreRejected) {
   qp.lb[0] = 1.0;
   qp.ub[0] = 0.0;
   const auto& r = solve(qp);
-  EXPECT_EQ(r.status, QpStatus::invalid_input);
+  EXPECT_EQ(r.status, QpStatus::kInvalidInput);
   EXPECT_NE(r.messageView().find("x[0]"), std::string_view::npos) << r.messageView();
 }
 
@@ -352,15 +352,15 @@ TEST(ActiveSet, EveryVariableFixed) {
   qp.ub << 1, 2;
   ActiveSetSolver solver;
   solver.setup(QpStructure::dense(2, 1, 1), QpSettings{});
-  const auto& r = solver.solve(qp, WarmStart::none);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
+  const auto& r = solver.solve(qp, WarmStart::kNone);
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
   EXPECT_TRUE(nearAbs(r.x, Vector2d(1, 2), 0.0));
   EXPECT_TRUE(nearAbs(r.y_bounds, Vector2d(-1, -2), 1e-15));
   qp.b_eq << 4;  // 1 + 2 ≠ 4
-  EXPECT_EQ(solver.solve(qp, WarmStart::none).status, QpStatus::infeasible);
+  EXPECT_EQ(solver.solve(qp, WarmStart::kNone).status, QpStatus::kInfeasible);
   qp.b_eq << 3;
   qp.ub_A << -2;  // 1 − 2 = −1 > −2
-  EXPECT_EQ(solver.solve(qp, WarmStart::none).status, QpStatus::infeasible);
+  EXPECT_EQ(solver.solve(qp, WarmStart::kNone).status, QpStatus::kInfeasible);
 }
 
 TEST(ActiveSet, HonoursTheIterationCap) {
@@ -369,8 +369,8 @@ TEST(ActiveSet, HonoursTheIterationCap) {
   QpSettings settings;
   settings.max_iterations = 3;
   solver.setup(seq.structure(), settings);
-  const auto& r = solver.solve(seq.qp(), WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::max_iterations);
+  const auto& r = solver.solve(seq.qp(), WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kMaxIterations);
   EXPECT_LE(r.iterations, 3);
 }
 
@@ -380,7 +380,7 @@ TEST(ActiveSet, HonoursTheTimeLimit) {
   QpSettings settings;
   settings.time_limit_us = 1e-3;  // expires before the first active-set change
   solver.setup(seq.structure(), settings);
-  EXPECT_EQ(solver.solve(seq.qp(), WarmStart::none).status, QpStatus::time_limit);
+  EXPECT_EQ(solver.solve(seq.qp(), WarmStart::kNone).status, QpStatus::kTimeLimit);
 }
 
 TEST(ActiveSet, SingularHessianIsANumericalErrorNotACrash) {
@@ -390,8 +390,8 @@ TEST(ActiveSet, SingularHessianIsANumericalErrorNotACrash) {
   qp.ub.setOnes();
   ActiveSetSolver solver;
   solver.setup(QpStructure::dense(2, 0, 0), QpSettings{});
-  const auto& r = solver.solve(qp, WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::numerical_error);
+  const auto& r = solver.solve(qp, WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kNumericalError);
   EXPECT_NE(r.messageView().find("positive definite"), std::string_view::npos);
 }
 
@@ -402,11 +402,11 @@ TEST(Fallback, SecondaryAnswersWhenThePrimaryFails) {
   qp.ub.setOnes();
   auto solver = makeQpSolver("auto");
   solver->setup(QpStructure::dense(2, 0, 0), QpSettings{});
-  const auto& r = solver->solve(qp, WarmStart::none);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
-  EXPECT_EQ(r.backend, QpBackend::ipopt);
+  const auto& r = solver->solve(qp, WarmStart::kNone);
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
+  EXPECT_EQ(r.backend, QpBackend::kIpopt);
   EXPECT_TRUE(r.used_fallback);
-  EXPECT_EQ(r.primary_status, QpStatus::numerical_error);
+  EXPECT_EQ(r.primary_status, QpStatus::kNumericalError);
   EXPECT_TRUE(nearAbs(r.x, Vector2d(0, 1), 1e-6));
 }
 
@@ -416,8 +416,8 @@ TEST(Fallback, PrimaryAnswersWhenItCan) {
   qp.g << -1, -1;
   auto solver = makeQpSolver("auto");
   solver->setup(QpStructure::dense(2, 0, 0), QpSettings{});
-  const auto& r = solver->solve(qp, WarmStart::none);
-  EXPECT_EQ(r.backend, QpBackend::active_set);
+  const auto& r = solver->solve(qp, WarmStart::kNone);
+  EXPECT_EQ(r.backend, QpBackend::kActiveSet);
   EXPECT_FALSE(r.used_fallback);
 }
 
@@ -427,8 +427,8 @@ TEST(Fallback, EitherWayRound) {
   qp.g << -2;
   FallbackSolver solver(std::make_unique<IpoptSolver>(), std::make_unique<ActiveSetSolver>());
   solver.setup(QpStructure::dense(1, 0, 0), QpSettings{});
-  const auto& r = solver.solve(qp, WarmStart::none);
-  EXPECT_EQ(r.backend, QpBackend::ipopt);
+  const auto& r = solver.solve(qp, WarmStart::kNone);
+  EXPECT_EQ(r.backend, QpBackend::kIpopt);
   EXPECT_NEAR(r.x[0], 1.0, 1e-8);
 }
 
@@ -440,11 +440,11 @@ TEST(Fallback, BothFailingSaysSo) {
   qp.lb << 1, 0;
   auto solver = makeQpSolver("auto");
   solver->setup(QpStructure::dense(2, 0, 1), QpSettings{});
-  const auto& r = solver->solve(qp, WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::infeasible);
-  EXPECT_EQ(r.backend, QpBackend::none);
+  const auto& r = solver->solve(qp, WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kInfeasible);
+  EXPECT_EQ(r.backend, QpBackend::kNone);
   EXPECT_TRUE(r.used_fallback);
-  EXPECT_EQ(r.primary_status, QpStatus::infeasible);
+  EXPECT_EQ(r.primary_status, QpStatus::kInfeasible);
 }
 
 TEST(MakeQpSolver, UnknownNameIsAnInputError) { EXPECT_THROW(makeQpSolver("osqp"), InputError); }

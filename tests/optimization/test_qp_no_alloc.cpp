@@ -26,9 +26,9 @@ TEST_P(NoAlloc, SolveAllocatesNothingAfterSetup) {
   {
     AllocationCounter count;
     for (const DenseQp& qp : ticks) {
-      const int cold_iterations = solver.solve(qp, WarmStart::none).iterations;
-      const bool cold_solved = solver.solve(qp, WarmStart::none).solved();
-      const QpResult& warm = solver.solve(qp, WarmStart::from_previous);
+      const int cold_iterations = solver.solve(qp, WarmStart::kNone).iterations;
+      const bool cold_solved = solver.solve(qp, WarmStart::kNone).solved();
+      const QpResult& warm = solver.solve(qp, WarmStart::kFromPrevious);
       if (!warm.solved()) ADD_FAILURE() << toString(warm.status) << ": " << warm.messageView();
       solved += cold_solved + warm.solved();
       iterations += cold_iterations;
@@ -59,9 +59,9 @@ TEST(NoAllocation, FailingSolvesAllocateNothing) {
   ActiveSetSolver capped;
   capped.setup(seq.structure(), settings);
   AllocationCounter count;
-  EXPECT_EQ(solver.solve(bad, WarmStart::none).status, QpStatus::invalid_input);
-  EXPECT_NE(capped.solve(seq.qp(), WarmStart::none).status, QpStatus::solved);
-  solver.solve(infeasible, WarmStart::from_previous);
+  EXPECT_EQ(solver.solve(bad, WarmStart::kNone).status, QpStatus::kInvalidInput);
+  EXPECT_NE(capped.solve(seq.qp(), WarmStart::kNone).status, QpStatus::kSolved);
+  solver.solve(infeasible, WarmStart::kFromPrevious);
   EXPECT_EQ(count.allocations(), 0u);
 }
 
@@ -79,11 +79,11 @@ TEST(NoAllocation, BudgetedChainThatCannotAffordItsFallbackAllocatesNothing) {
   settings.time_limit_us = 1e9;
   settings.secondary_min_us = 2e9;
   chain->setup(seq.structure(), settings);
-  ASSERT_EQ(chain->solve(seq.qp(), WarmStart::from_previous).status, QpStatus::solved);
+  ASSERT_EQ(chain->solve(seq.qp(), WarmStart::kFromPrevious).status, QpStatus::kSolved);
   AllocationCounter count;
-  const QpResult& r = chain->solve(infeasible, WarmStart::from_previous);
+  const QpResult& r = chain->solve(infeasible, WarmStart::kFromPrevious);
   EXPECT_EQ(count.allocations(), 0u);
-  EXPECT_EQ(r.status, QpStatus::time_limit) << r.messageView();
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit) << r.messageView();
   EXPECT_FALSE(r.used_fallback);
   EXPECT_TRUE(r.cold_retry);
 }
@@ -104,7 +104,7 @@ TEST(NoAllocation, KktResidualsAllocateNothing) {
   ControllerQpSequence seq({2, false, 0.01, 4});
   ActiveSetSolver solver;
   solver.setup(seq.structure(), QpSettings{});
-  const QpResult r = solver.solve(seq.qp(), WarmStart::none);
+  const QpResult r = solver.solve(seq.qp(), WarmStart::kNone);
   AllocationCounter count;
   const KktResiduals k = computeKktResiduals(seq.qp(), r);
   EXPECT_EQ(count.allocations(), 0u);

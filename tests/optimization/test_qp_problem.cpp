@@ -130,7 +130,7 @@ TEST(QpProblem, FactoredTasksAreTheirWeightedRowsAndTheObjectiveIsEq14s) {
   // qp.objective(x) + objectiveConstant() is ½ Σ_t ‖W_t(A_t x − b_t)‖² + ½γ‖x‖².
   QpPattern pattern(3);
   const auto light = pattern.addTask("light", 2, {0, 1});
-  const auto heavy = pattern.addTask("heavy", 1, {0, 2}, TaskForm::factored);
+  const auto heavy = pattern.addTask("heavy", 1, {0, 2}, TaskForm::kFactored);
   QpProblem problem(pattern);
   problem.taskMatrix(light) << 1, 2, 3, 4;
   problem.taskTarget(light) << 1, -1;

@@ -25,7 +25,7 @@ class ScriptedSolver final : public QpSolver {
       : backend_(backend), clock_us_(clock_us), steps_(std::move(steps)) {}
 
   std::string_view name() const override {
-    return backend_ == QpBackend::ipopt ? "scripted-ipopt" : "scripted-active-set";
+    return backend_ == QpBackend::kIpopt ? "scripted-ipopt" : "scripted-active-set";
   }
   QpBackend backend() const override { return backend_; }
   void setup(const QpStructure& s, const QpSettings& settings) override {
@@ -44,7 +44,7 @@ class ScriptedSolver final : public QpSolver {
     // A budgeted backend stops at its limit, as the real ones do.
     const bool cut = limit_us_ > 0.0 && step.cost_us > limit_us_;
     clock_us_ += cut ? limit_us_ : step.cost_us;
-    result_.status = cut ? QpStatus::time_limit : step.status;
+    result_.status = cut ? QpStatus::kTimeLimit : step.status;
     result_.backend = backend_;
     return result_;
   }
@@ -71,9 +71,9 @@ struct Chain {
         std::vector<ScriptedSolver::Step> secondary_steps,
         QpSettings settings) {
     auto p =
-        std::make_unique<ScriptedSolver>(QpBackend::active_set, clock_us, std::move(primary_steps));
+        std::make_unique<ScriptedSolver>(QpBackend::kActiveSet, clock_us, std::move(primary_steps));
     auto s =
-        std::make_unique<ScriptedSolver>(QpBackend::ipopt, clock_us, std::move(secondary_steps));
+        std::make_unique<ScriptedSolver>(QpBackend::kIpopt, clock_us, std::move(secondary_steps));
     primary = p.get();
     secondary = s.get();
     solver =
@@ -91,15 +91,15 @@ QpSettings budget(double us, double secondary_min_us = 0.0) {
 }
 
 TEST(TimeBudget, ColdRetryAnswersAWarmFailure) {
-  Chain c({{QpStatus::max_iterations, 100}, {QpStatus::solved, 100}}, {}, budget(1000));
-  const QpResult& r = c.solve(WarmStart::from_previous);
-  EXPECT_EQ(r.status, QpStatus::solved);
-  EXPECT_EQ(r.backend, QpBackend::active_set);
+  Chain c({{QpStatus::kMaxIterations, 100}, {QpStatus::kSolved, 100}}, {}, budget(1000));
+  const QpResult& r = c.solve(WarmStart::kFromPrevious);
+  EXPECT_EQ(r.status, QpStatus::kSolved);
+  EXPECT_EQ(r.backend, QpBackend::kActiveSet);
   EXPECT_TRUE(r.cold_retry);
   EXPECT_FALSE(r.used_fallback);
-  EXPECT_EQ(r.primary_status, QpStatus::max_iterations);
+  EXPECT_EQ(r.primary_status, QpStatus::kMaxIterations);
   ASSERT_EQ(c.primary->calls, 2);
-  EXPECT_EQ(c.primary->warm_starts[1], WarmStart::none);
+  EXPECT_EQ(c.primary->warm_starts[1], WarmStart::kNone);
   // Each attempt gets what is left: the whole budget, then 1000 − 100.
   EXPECT_DOUBLE_EQ(c.primary->limits[0], 1000.0);
   EXPECT_DOUBLE_EQ(c.primary->limits[1], 900.0);
@@ -107,14 +107,14 @@ TEST(TimeBudget, ColdRetryAnswersAWarmFailure) {
 }
 
 TEST(TimeBudget, SecondaryGetsWhatIsLeftAndAnswers) {
-  Chain c({{QpStatus::numerical_error, 200}, {QpStatus::numerical_error, 300}},
-          {{QpStatus::solved, 400}}, budget(1000));
-  const QpResult& r = c.solve(WarmStart::from_previous);
-  EXPECT_EQ(r.status, QpStatus::solved);
-  EXPECT_EQ(r.backend, QpBackend::ipopt);
+  Chain c({{QpStatus::kNumericalError, 200}, {QpStatus::kNumericalError, 300}},
+          {{QpStatus::kSolved, 400}}, budget(1000));
+  const QpResult& r = c.solve(WarmStart::kFromPrevious);
+  EXPECT_EQ(r.status, QpStatus::kSolved);
+  EXPECT_EQ(r.backend, QpBackend::kIpopt);
   EXPECT_TRUE(r.used_fallback);
   EXPECT_TRUE(r.cold_retry);
-  EXPECT_EQ(r.primary_status, QpStatus::numerical_error);
+  EXPECT_EQ(r.primary_status, QpStatus::kNumericalError);
   ASSERT_EQ(c.secondary->calls, 1);
   EXPECT_DOUBLE_EQ(c.secondary->limits[0], 500.0);
   EXPECT_DOUBLE_EQ(r.solve_us, 900.0);
@@ -123,21 +123,21 @@ TEST(TimeBudget, SecondaryGetsWhatIsLeftAndAnswers) {
 TEST(TimeBudget, OverBudgetChainReturnsTheTimeLimitStatusWithinTheBudget) {
   // The primary's warm and cold attempts fail slowly; the secondary would need more than what
   // is left, and is cut at its limit: the chain ends at the budget with `time_limit`.
-  Chain c({{QpStatus::numerical_error, 300}, {QpStatus::numerical_error, 300}},
-          {{QpStatus::solved, 5000}}, budget(1000));
-  const QpResult& r = c.solve(WarmStart::from_previous);
-  EXPECT_EQ(r.status, QpStatus::time_limit);
-  EXPECT_EQ(r.backend, QpBackend::none);
+  Chain c({{QpStatus::kNumericalError, 300}, {QpStatus::kNumericalError, 300}},
+          {{QpStatus::kSolved, 5000}}, budget(1000));
+  const QpResult& r = c.solve(WarmStart::kFromPrevious);
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit);
+  EXPECT_EQ(r.backend, QpBackend::kNone);
   EXPECT_TRUE(r.used_fallback);
-  EXPECT_EQ(r.primary_status, QpStatus::numerical_error);
+  EXPECT_EQ(r.primary_status, QpStatus::kNumericalError);
   EXPECT_LE(r.solve_us, 1000.0);  // fake clock: exact
   EXPECT_NE(r.messageView().find("time budget"), std::string_view::npos) << r.messageView();
 }
 
 TEST(TimeBudget, PrimaryUsingTheWholeBudgetEndsTheChain) {
-  Chain c({{QpStatus::solved, 2000}}, {{QpStatus::solved, 1}}, budget(1000));
-  const QpResult& r = c.solve(WarmStart::from_previous);
-  EXPECT_EQ(r.status, QpStatus::time_limit);
+  Chain c({{QpStatus::kSolved, 2000}}, {{QpStatus::kSolved, 1}}, budget(1000));
+  const QpResult& r = c.solve(WarmStart::kFromPrevious);
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit);
   EXPECT_EQ(c.primary->calls, 1);  // no cold retry without time
   EXPECT_EQ(c.secondary->calls, 0);
   EXPECT_LE(r.solve_us, 1000.0);
@@ -145,29 +145,29 @@ TEST(TimeBudget, PrimaryUsingTheWholeBudgetEndsTheChain) {
 
 TEST(TimeBudget, SecondaryIsNotStartedWithLessThanItsMinimumLeft) {
   // 800 µs of budget, Ipopt-like minimum 1000 µs: never started.
-  Chain c({{QpStatus::numerical_error, 10}}, {{QpStatus::solved, 1}}, budget(800, 1000));
-  const QpResult& r = c.solve(WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::time_limit);
+  Chain c({{QpStatus::kNumericalError, 10}}, {{QpStatus::kSolved, 1}}, budget(800, 1000));
+  const QpResult& r = c.solve(WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit);
   EXPECT_EQ(c.secondary->calls, 0);
   EXPECT_FALSE(r.cold_retry);  // a cold solve is not retried cold
 }
 
 TEST(TimeBudget, SecondarysFastestSolveRaisesTheBar) {
   // The first fallback takes 600 µs; with 500 µs left the next one is not started.
-  Chain c({{QpStatus::numerical_error, 0}, {QpStatus::numerical_error, 500}},
-          {{QpStatus::solved, 600}, {QpStatus::solved, 1}}, budget(1000));
-  EXPECT_EQ(c.solve(WarmStart::none).status, QpStatus::solved);
-  const QpResult& r = c.solve(WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::time_limit);
+  Chain c({{QpStatus::kNumericalError, 0}, {QpStatus::kNumericalError, 500}},
+          {{QpStatus::kSolved, 600}, {QpStatus::kSolved, 1}}, budget(1000));
+  EXPECT_EQ(c.solve(WarmStart::kNone).status, QpStatus::kSolved);
+  const QpResult& r = c.solve(WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit);
   EXPECT_EQ(c.secondary->calls, 1);
 }
 
 TEST(TimeBudget, WithoutABudgetEveryStageRuns) {
-  Chain c({{QpStatus::max_iterations, 1e6}, {QpStatus::max_iterations, 1e6}},
-          {{QpStatus::solved, 1e6}}, budget(0));
-  const QpResult& r = c.solve(WarmStart::from_previous);
-  EXPECT_EQ(r.status, QpStatus::solved);
-  EXPECT_EQ(r.backend, QpBackend::ipopt);
+  Chain c({{QpStatus::kMaxIterations, 1e6}, {QpStatus::kMaxIterations, 1e6}},
+          {{QpStatus::kSolved, 1e6}}, budget(0));
+  const QpResult& r = c.solve(WarmStart::kFromPrevious);
+  EXPECT_EQ(r.status, QpStatus::kSolved);
+  EXPECT_EQ(r.backend, QpBackend::kIpopt);
   for (double limit : c.primary->limits) EXPECT_EQ(limit, 0.0);
   EXPECT_EQ(c.secondary->limits[0], 0.0);
 }
@@ -178,18 +178,18 @@ TEST(TimeBudget, InjectedPrimaryFailureIsAnsweredByIpoptWithinABudget) {
   double fake = 0.0;
   ControllerQpSequence seq({2, false, 0.01, 5});
   auto primary = std::make_unique<ScriptedSolver>(
-      QpBackend::active_set, fake,
-      std::vector<ScriptedSolver::Step>{{QpStatus::numerical_error, 0},
-                                        {QpStatus::numerical_error, 0}});
+      QpBackend::kActiveSet, fake,
+      std::vector<ScriptedSolver::Step>{{QpStatus::kNumericalError, 0},
+                                        {QpStatus::kNumericalError, 0}});
   FallbackSolver chain(std::move(primary), std::make_unique<IpoptSolver>());
   QpSettings settings;
   settings.time_limit_us = 60e6;
   chain.setup(seq.structure(), settings);
-  const QpResult& r = chain.solve(seq.qp(), WarmStart::from_previous);
-  ASSERT_EQ(r.status, QpStatus::solved) << r.messageView();
-  EXPECT_EQ(r.backend, QpBackend::ipopt);
+  const QpResult& r = chain.solve(seq.qp(), WarmStart::kFromPrevious);
+  ASSERT_EQ(r.status, QpStatus::kSolved) << r.messageView();
+  EXPECT_EQ(r.backend, QpBackend::kIpopt);
   EXPECT_TRUE(r.used_fallback);
-  EXPECT_EQ(r.primary_status, QpStatus::numerical_error);
+  EXPECT_EQ(r.primary_status, QpStatus::kNumericalError);
 }
 
 TEST(TimeBudget, IpoptStopsAtATinyBudget) {
@@ -197,10 +197,10 @@ TEST(TimeBudget, IpoptStopsAtATinyBudget) {
   IpoptSolver ipopt;
   ipopt.setup(seq.structure(), QpSettings{});
   ipopt.setTimeLimit(1.0);  // 1 µs: spent before the first iteration ends
-  const QpResult& r = ipopt.solve(seq.qp(), WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::time_limit) << r.messageView();
+  const QpResult& r = ipopt.solve(seq.qp(), WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit) << r.messageView();
   ipopt.setTimeLimit(0.0);  // and without a budget it solves
-  EXPECT_EQ(ipopt.solve(seq.qp(), WarmStart::none).status, QpStatus::solved);
+  EXPECT_EQ(ipopt.solve(seq.qp(), WarmStart::kNone).status, QpStatus::kSolved);
 }
 
 TEST(TimeBudget, RealChainOverBudgetEndsInTimeLimit) {
@@ -215,9 +215,9 @@ TEST(TimeBudget, RealChainOverBudgetEndsInTimeLimit) {
   settings.time_limit_us = 1.0;
   settings.secondary_min_us = 0.0;
   chain->setup(QpStructure::dense(2, 0, 0), settings);
-  const QpResult& r = chain->solve(qp, WarmStart::none);
-  EXPECT_EQ(r.status, QpStatus::time_limit) << r.messageView();
-  EXPECT_EQ(r.backend, QpBackend::none);
+  const QpResult& r = chain->solve(qp, WarmStart::kNone);
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit) << r.messageView();
+  EXPECT_EQ(r.backend, QpBackend::kNone);
 }
 
 TEST(TimeBudget, ActiveSetHonoursSetTimeLimit) {
@@ -225,9 +225,9 @@ TEST(TimeBudget, ActiveSetHonoursSetTimeLimit) {
   ActiveSetSolver solver;
   solver.setup(seq.structure(), QpSettings{});
   solver.setTimeLimit(1e-3);
-  EXPECT_EQ(solver.solve(seq.qp(), WarmStart::none).status, QpStatus::time_limit);
+  EXPECT_EQ(solver.solve(seq.qp(), WarmStart::kNone).status, QpStatus::kTimeLimit);
   solver.setTimeLimit(0.0);
-  EXPECT_EQ(solver.solve(seq.qp(), WarmStart::none).status, QpStatus::solved);
+  EXPECT_EQ(solver.solve(seq.qp(), WarmStart::kNone).status, QpStatus::kSolved);
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ TEST(FeasibleRegion, CoplanarFeetGiveTheHullOfTheCorners) {
     staggered.contacts = {sole("l", 0.12, 0.1, 0.3, mu), sole("r", -0.05, -0.09, -0.2, mu)};
     for (const StaticStance* s : {&parallel, &staggered}) {
       const FeasibleRegion r = computeFeasibleRegion(*s);
-      ASSERT_EQ(r.status, RegionStatus::ok);
+      ASSERT_EQ(r.status, RegionStatus::kOk);
       const Polygon2d hull = cornersHull(*s);
       EXPECT_LT(hausdorffDistance(r.vertices, hull), 1e-7) << "mu " << mu;
       EXPECT_EQ(r.vertices.size(), hull.size());
@@ -97,7 +97,7 @@ TEST(FeasibleRegion, FrictionlessStepsGiveTheHull) {
   s.contacts[0].p_WS.z() = 0.15;
   s.contacts[0].p_WS.x() = 0.25;
   const FeasibleRegion r0 = computeFeasibleRegion(s);
-  ASSERT_EQ(r0.status, RegionStatus::ok);
+  ASSERT_EQ(r0.status, RegionStatus::kOk);
   EXPECT_LT(hausdorffDistance(r0.vertices, cornersHull(s)), 1e-7);
   for (auto& c : s.contacts) c.friction = 0.8;
   const FeasibleRegion r1 = computeFeasibleRegion(s);
@@ -120,7 +120,7 @@ TEST(FeasibleRegion, PinchMatchesClosedForm) {
         s.contacts = {rectangle("low", {0.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), w, 2 * b, mu),
                       rectangle("high", {L, 0.0, dz}, Eigen::Matrix3d::Identity(), w, 2 * b, mu)};
         const FeasibleRegion r = computeFeasibleRegion(s);
-        ASSERT_EQ(r.status, RegionStatus::ok);
+        ASSERT_EQ(r.status, RegionStatus::kOk);
         const double e = std::max(0.0, (mu * dz - L) / 2);
         EXPECT_NEAR(maxAlong(r.vertices, {1, 0}), L + w / 2 + e, 1e-7)
             << L << " " << dz << " " << mu;
@@ -138,7 +138,7 @@ TEST(FeasibleRegion, PinchMatchesClosedForm) {
 // Oracle 4: frictionless slanted hands whose normals cannot cancel carry nothing.
 TEST(FeasibleRegion, FrictionlessHandsAddNothing) {
   const FeasibleRegion r = computeFeasibleRegion(fourContactStance(0.0));
-  ASSERT_EQ(r.status, RegionStatus::ok);
+  ASSERT_EQ(r.status, RegionStatus::kOk);
   EXPECT_LT(hausdorffDistance(r.vertices, cornersHull(feetStance(0.0))), 1e-7);
 }
 
@@ -148,7 +148,7 @@ TEST(FeasibleRegion, MonotoneInFrictionContactsAndCaps) {
   Polygon2d previous = feet.vertices;
   for (double mu : {0.5, 0.6, 0.7, 0.9}) {
     const FeasibleRegion r = computeFeasibleRegion(fourContactStance(mu));
-    ASSERT_EQ(r.status, RegionStatus::ok);
+    ASSERT_EQ(r.status, RegionStatus::kOk);
     EXPECT_TRUE(isSubset(previous, r.vertices)) << "mu " << mu;
     EXPECT_GT(signedArea(r.vertices), signedArea(previous) + 1e-3) << "mu " << mu;
     previous = r.vertices;
@@ -163,7 +163,7 @@ TEST(FeasibleRegion, MonotoneInFrictionContactsAndCaps) {
   const double mg = capped.mass * capped.gravity;
   capped.max_normal_force = {kLpInfinity, kLpInfinity, 0.15 * mg, 0.15 * mg};
   const FeasibleRegion rc = computeFeasibleRegion(capped);
-  ASSERT_EQ(rc.status, RegionStatus::ok);
+  ASSERT_EQ(rc.status, RegionStatus::kOk);
   EXPECT_TRUE(isSubset(rc.vertices, r4.vertices));
   EXPECT_LT(signedArea(rc.vertices), signedArea(r4.vertices) - 1e-3);
   EXPECT_TRUE(isSubset(feet.vertices, rc.vertices));
@@ -181,7 +181,7 @@ TEST(FeasibleRegion, MembershipAgreesWithIndependentLp) {
   for (const StaticStance& s :
        {feetStance(0.7), fourContactStance(0.5), fourContactStance(0.8), capped, stepped}) {
     const FeasibleRegion r = computeFeasibleRegion(s);
-    ASSERT_EQ(r.status, RegionStatus::ok);
+    ASSERT_EQ(r.status, RegionStatus::kOk);
     const Polygon2d inside = offsetConvexPolygon(r.vertices, -0.01);
     const Polygon2d outside = offsetConvexPolygon(r.vertices, 0.01);
     for (std::size_t i = 0; i < r.vertices.size(); ++i) {
@@ -206,7 +206,7 @@ TEST(FeasibleRegion, MembershipAgreesWithIndependentLp) {
 TEST(FeasibleRegion, InvariantUnderRigidMotionMassAndMirror) {
   const StaticStance base = fourContactStance(0.7);
   const FeasibleRegion r = computeFeasibleRegion(base);
-  ASSERT_EQ(r.status, RegionStatus::ok);
+  ASSERT_EQ(r.status, RegionStatus::kOk);
   const double yaw = 0.7;
   const Eigen::Vector3d shift(1.5, -2.0, 0.3);
   const Eigen::Matrix3d Rz = rpy(0, 0, yaw);
@@ -241,13 +241,13 @@ TEST(FeasibleRegion, AreaToleranceGivesAnInnerOuterSandwich) {
 TEST(FeasibleRegion, ImpossibleAndUnboundedStancesAreReported) {
   StaticStance ceiling;
   ceiling.contacts = {rectangle("ceiling", {0, 0, 2}, rpy(M_PI, 0, 0), 0.2, 0.2, 0.5)};
-  EXPECT_EQ(computeFeasibleRegion(ceiling).status, RegionStatus::empty);
+  EXPECT_EQ(computeFeasibleRegion(ceiling).status, RegionStatus::kEmpty);
   EXPECT_FALSE(isStaticallyFeasible(ceiling, {0, 0}));
   // Two facing walls with friction: squeezing holds the CoM anywhere along x.
   StaticStance walls;
   walls.contacts = {rectangle("w1", {-0.5, 0, 1}, rpy(0, M_PI / 2, 0), 0.2, 0.2, 1.0),
                     rectangle("w2", {0.5, 0, 1}, rpy(0, -M_PI / 2, 0), 0.2, 0.2, 1.0)};
-  EXPECT_EQ(computeFeasibleRegion(walls).status, RegionStatus::unbounded);
+  EXPECT_EQ(computeFeasibleRegion(walls).status, RegionStatus::kUnbounded);
 }
 
 TEST(FeasibleRegion, BadStancesGetClearErrors) {
@@ -315,17 +315,17 @@ TEST(FeasibleRegion, BackendsAndEdgeOrdersGiveTheSameRegion) {
   for (const StaticStance& s : {feetStance(0.0), feetStance(0.7), fourContactStance(0.0),
                                 fourContactStance(0.5), fourContactStance(0.8), capped, stepped}) {
     FeasibleRegionSettings glpk;
-    glpk.lp_backend = LpBackend::glpk;
-    glpk.edge_order = EdgeOrder::largest_uncertainty;
+    glpk.lp_backend = LpBackend::kGlpk;
+    glpk.edge_order = EdgeOrder::kLargestUncertainty;
     const FeasibleRegion reference = computeFeasibleRegion(s, glpk);
-    ASSERT_EQ(reference.status, RegionStatus::ok);
-    for (LpBackend backend : {LpBackend::dense_simplex, LpBackend::glpk})
-      for (EdgeOrder order : {EdgeOrder::automatic, EdgeOrder::largest_uncertainty}) {
+    ASSERT_EQ(reference.status, RegionStatus::kOk);
+    for (LpBackend backend : {LpBackend::kDenseSimplex, LpBackend::kGlpk})
+      for (EdgeOrder order : {EdgeOrder::kAutomatic, EdgeOrder::kLargestUncertainty}) {
         FeasibleRegionSettings settings;
         settings.lp_backend = backend;
         settings.edge_order = order;
         const FeasibleRegion r = computeFeasibleRegion(s, settings);
-        ASSERT_EQ(r.status, RegionStatus::ok);
+        ASSERT_EQ(r.status, RegionStatus::kOk);
         EXPECT_LT(hausdorffDistance(r.vertices, reference.vertices), 1e-9) << cases;
         EXPECT_EQ(r.vertices.size(), reference.vertices.size()) << cases;
         EXPECT_LE(r.lp_count, 2 * static_cast<int>(r.vertices.size())) << cases;
@@ -334,10 +334,10 @@ TEST(FeasibleRegion, BackendsAndEdgeOrdersGiveTheSameRegion) {
     const Polygon2d inside = offsetConvexPolygon(reference.vertices, -1e-4);
     const Polygon2d outside = offsetConvexPolygon(reference.vertices, 1e-4);
     for (std::size_t i = 0; i < inside.size(); ++i) {
-      EXPECT_TRUE(isStaticallyFeasible(s, inside[i], {}, LpBackend::dense_simplex));
-      EXPECT_TRUE(isStaticallyFeasible(s, inside[i], {}, LpBackend::glpk));
-      EXPECT_FALSE(isStaticallyFeasible(s, outside[i], {}, LpBackend::dense_simplex));
-      EXPECT_FALSE(isStaticallyFeasible(s, outside[i], {}, LpBackend::glpk));
+      EXPECT_TRUE(isStaticallyFeasible(s, inside[i], {}, LpBackend::kDenseSimplex));
+      EXPECT_TRUE(isStaticallyFeasible(s, inside[i], {}, LpBackend::kGlpk));
+      EXPECT_FALSE(isStaticallyFeasible(s, outside[i], {}, LpBackend::kDenseSimplex));
+      EXPECT_FALSE(isStaticallyFeasible(s, outside[i], {}, LpBackend::kGlpk));
     }
   }
   EXPECT_EQ(cases, 28);
@@ -347,11 +347,11 @@ TEST(FeasibleRegion, BackendsAndEdgeOrdersGiveTheSameRegion) {
   StaticStance walls;
   walls.contacts = {rectangle("w1", {-0.5, 0, 1}, rpy(0, M_PI / 2, 0), 0.2, 0.2, 1.0),
                     rectangle("w2", {0.5, 0, 1}, rpy(0, -M_PI / 2, 0), 0.2, 0.2, 1.0)};
-  for (LpBackend backend : {LpBackend::dense_simplex, LpBackend::glpk}) {
+  for (LpBackend backend : {LpBackend::kDenseSimplex, LpBackend::kGlpk}) {
     FeasibleRegionSettings settings;
     settings.lp_backend = backend;
-    EXPECT_EQ(computeFeasibleRegion(ceiling, settings).status, RegionStatus::empty);
-    EXPECT_EQ(computeFeasibleRegion(walls, settings).status, RegionStatus::unbounded);
+    EXPECT_EQ(computeFeasibleRegion(ceiling, settings).status, RegionStatus::kEmpty);
+    EXPECT_EQ(computeFeasibleRegion(walls, settings).status, RegionStatus::kUnbounded);
   }
 }
 

@@ -92,15 +92,15 @@ TEST(PlanClock, OnTimeTouchdownsKeepPlanTimeEqualToWallTime) {
   const ClockRun r = simulate(plan, {});
   for (std::size_t i = 0; i < r.plan_time.size(); ++i)
     ASSERT_NEAR(r.plan_time[i], r.wall_time[i], 1e-9) << i;
-  EXPECT_EQ(count(r, ClockEvent::early_touchdown), 0);
-  EXPECT_EQ(count(r, ClockEvent::hold_timeout), 0);
+  EXPECT_EQ(count(r, ClockEvent::kEarlyTouchdown), 0);
+  EXPECT_EQ(count(r, ClockEvent::kHoldTimeout), 0);
 }
 
 TEST(PlanClock, EarlyTouchdownShrinksTheSupportPhase) {
   const ContactPlan plan = walk();
   const double early = 0.12;
   const ClockRun r = simulate(plan, {{3, -early}});  // the 4th landing comes 0.12 s early
-  EXPECT_EQ(count(r, ClockEvent::early_touchdown), 1);
+  EXPECT_EQ(count(r, ClockEvent::kEarlyTouchdown), 1);
   EXPECT_NEAR(r.plan_time.back() - r.wall_time.back(), early, 2e-3);
   // Catch-up at rate 1 + 0.12 / 0.1; plan time stays continuous (one tick's worth at most).
   const double max_rate = *std::max_element(r.rate.begin(), r.rate.end());
@@ -115,15 +115,15 @@ TEST(PlanClock, EarlyTouchdownIsCappedAtMaxShift) {
   const ContactPlan plan = walk();
   // 0.35 s early: only accepted inside the last 0.2 s of the swing, so the skip is 0.2 s.
   const ClockRun r = simulate(plan, {{2, -0.35}});
-  EXPECT_EQ(count(r, ClockEvent::early_touchdown), 1);
+  EXPECT_EQ(count(r, ClockEvent::kEarlyTouchdown), 1);
   EXPECT_NEAR(r.plan_time.back() - r.wall_time.back(), 0.2, 2e-3);
 }
 
 TEST(PlanClock, LateTouchdownExtendsTheSupportPhase) {
   const ContactPlan plan = walk();
   const ClockRun r = simulate(plan, {{5, 0.15}});
-  EXPECT_GT(count(r, ClockEvent::hold_for_touchdown), 100);
-  EXPECT_EQ(count(r, ClockEvent::touchdown), 1);
+  EXPECT_GT(count(r, ClockEvent::kHoldForTouchdown), 100);
+  EXPECT_EQ(count(r, ClockEvent::kTouchdown), 1);
   EXPECT_NEAR(r.plan_time.back() - r.wall_time.back(), -0.15, 2e-3);
   EXPECT_LE(r.max_step, 0.001 + 1e-12);
   EXPECT_LT(r.max_swing_jump, 2.0 * 0.001);
@@ -133,7 +133,7 @@ TEST(PlanClock, MissingTouchdownHoldsAtMostMaxShift) {
   const ContactPlan plan = walk();
   const ClockRun r =
       simulate(plan, {{1, 0.5}});  // lands 0.5 s late: the clock gives up after 0.2 s
-  EXPECT_EQ(count(r, ClockEvent::hold_timeout), 1);
+  EXPECT_EQ(count(r, ClockEvent::kHoldTimeout), 1);
   EXPECT_NEAR(r.plan_time.back() - r.wall_time.back(), -0.2, 2e-3);
 }
 

@@ -19,7 +19,7 @@ std::vector<FeasibleRegion> phaseRegions(const ContactPlan& plan) {
     for (int j = 0; j < static_cast<int>(plan.phases[k].contacts.size()); ++j)
       stance.contacts.push_back(plan.surface(k, j));
     regions.push_back(computeFeasibleRegion(stance));
-    EXPECT_EQ(regions.back().status, RegionStatus::ok) << "phase " << k;
+    EXPECT_EQ(regions.back().status, RegionStatus::kOk) << "phase " << k;
   }
   return regions;
 }

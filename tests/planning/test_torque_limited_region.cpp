@@ -89,7 +89,7 @@ TEST(TorqueLimitedRegion, RowsAreTheVirtualWorkOfTheWrenches) {
 TEST(TorqueLimitedRegion, LimitsShrinkTheRegionMonotonically) {
   Talos t;
   const FeasibleRegion friction_only = computeFeasibleRegion(t.stance(false));
-  ASSERT_EQ(friction_only.status, RegionStatus::ok);
+  ASSERT_EQ(friction_only.status, RegionStatus::kOk);
   // Limits that can never bind leave the region as it is.
   const FeasibleRegion loose = computeFeasibleRegion(t.stance(true, 1e6));
   EXPECT_LT(hausdorffDistance(loose.vertices, friction_only.vertices), 1e-6);
@@ -97,7 +97,7 @@ TEST(TorqueLimitedRegion, LimitsShrinkTheRegionMonotonically) {
   double previous_area = friction_only.area();
   for (double fraction : {1.0, 0.5, 0.25}) {
     const FeasibleRegion r = computeFeasibleRegion(t.stance(true, fraction));
-    ASSERT_EQ(r.status, RegionStatus::ok) << fraction;
+    ASSERT_EQ(r.status, RegionStatus::kOk) << fraction;
     EXPECT_TRUE(isSubset(r.vertices, previous)) << fraction;
     EXPECT_LT(r.area(), previous_area - 1e-4) << fraction;
     previous = r.vertices;
@@ -111,7 +111,7 @@ TEST(TorqueLimitedRegion, MembershipAgreesWithIndependentLp) {
   Talos t;
   const StaticStance s = t.stance(true);
   const FeasibleRegion r = computeFeasibleRegion(s);
-  ASSERT_EQ(r.status, RegionStatus::ok);
+  ASSERT_EQ(r.status, RegionStatus::kOk);
   VertexTorqueRows rows;
   const int n_joints = t.model.jointCount();
   rows.gravity_torque = t.data.g.tail(n_joints);
@@ -147,12 +147,12 @@ TEST(TorqueLimitedRegion, DenseSimplexMatchesGlpk) {
   for (double fraction : {1.0, 0.6, 0.3}) {
     const StaticStance s = t.stance(true, fraction);
     FeasibleRegionSettings glpk;
-    glpk.lp_backend = LpBackend::glpk;
-    glpk.edge_order = EdgeOrder::largest_uncertainty;
+    glpk.lp_backend = LpBackend::kGlpk;
+    glpk.edge_order = EdgeOrder::kLargestUncertainty;
     const FeasibleRegion reference = computeFeasibleRegion(s, glpk);
     const FeasibleRegion r = computeFeasibleRegion(s);
-    ASSERT_EQ(reference.status, RegionStatus::ok) << fraction;
-    ASSERT_EQ(r.status, RegionStatus::ok) << fraction;
+    ASSERT_EQ(reference.status, RegionStatus::kOk) << fraction;
+    ASSERT_EQ(r.status, RegionStatus::kOk) << fraction;
     EXPECT_LT(hausdorffDistance(r.vertices, reference.vertices), 1e-9) << fraction;
     EXPECT_EQ(r.vertices.size(), reference.vertices.size()) << fraction;
     EXPECT_GT(r.lp_count, 60) << fraction;

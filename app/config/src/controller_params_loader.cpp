@@ -49,11 +49,7 @@ void readContactLink(const YamlNode& n, ContactLinkParams& p) {
   if (n.has("pose")) readFrameTask(n["pose"], p.pose);
   p.contact_weight = n.getDouble("contact_weight", p.contact_weight);
   if (p.contact_weight < 0.0) n["contact_weight"].fail("contact_weight must be >= 0");
-  const bool held = p.support_target == ContactAnchor::kTouchdown;
-  const std::string target = n.getString("support_target", held ? "touchdown" : "planned");
-  if (target != "planned" && target != "touchdown")
-    n["support_target"].fail("expected 'planned' or 'touchdown', got '" + target + "'");
-  p.support_target = target == "touchdown" ? ContactAnchor::kTouchdown : ContactAnchor::kPlanned;
+  p.support_target = n.getEnum("support_target", p.support_target);
   if (n.has("admittance")) {
     const YamlNode a = n["admittance"];
     a.allowOnly({"null_space", "force", "moment", "weight", "mask", "derivative_cutoff_hz"});
@@ -140,15 +136,7 @@ void readTasks(const YamlNode& n, ControllerParams& p) {
 
 void readTorqueLaw(const YamlNode& n, TorqueLawParams& p) {
   n.allowOnly({"gain", "lambda", "integral", "rotor_inertia", "rotor_inertia_joints"});
-  if (n.has("gain")) {
-    const std::string g = n["gain"].asString();
-    if (g == "diagonal_mass")
-      p.gain = TorqueLawParams::Gain::kDiagonalMass;
-    else if (g == "full_mass")
-      p.gain = TorqueLawParams::Gain::kFullMass;
-    else
-      n["gain"].fail("expected diagonal_mass or full_mass, got '" + g + "'");
-  }
+  p.gain = n.getEnum("gain", p.gain);
   p.lambda = n.getDouble("lambda", p.lambda);
   if (p.lambda <= 0.0) n["lambda"].fail("lambda must be > 0");
   p.integral_enabled = n.getBool("integral", p.integral_enabled);
@@ -238,18 +226,8 @@ ControllerParams readControllerParams(const YamlNode& root) {
     p.estimator.tilt.alpha1 = e.getDouble("alpha1", p.estimator.tilt.alpha1);
     p.estimator.tilt.alpha2 = e.getDouble("alpha2", p.estimator.tilt.alpha2);
     p.estimator.tilt.gamma = e.getDouble("gamma", p.estimator.tilt.gamma);
-    using YawSource = FloatingBaseEstimatorParams::YawSource;
-    const std::string yaw =
-        e.getString("yaw", p.estimator.yaw_source == YawSource::kGyro ? "gyro" : "plan");
-    if (yaw != "plan" && yaw != "gyro")
-      e["yaw"].fail("expected 'plan' or 'gyro', got '" + yaw + "'");
-    p.estimator.yaw_source = yaw == "gyro" ? YawSource::kGyro : YawSource::kPlan;
-    const bool touchdown = p.estimator.anchor == ContactAnchor::kTouchdown;
-    const std::string anchor = e.getString("anchor", touchdown ? "touchdown" : "planned");
-    if (anchor != "planned" && anchor != "touchdown")
-      e["anchor"].fail("expected 'planned' or 'touchdown', got '" + anchor + "'");
-    p.estimator.anchor =
-        anchor == "touchdown" ? ContactAnchor::kTouchdown : ContactAnchor::kPlanned;
+    p.estimator.yaw_source = e.getEnum("yaw", p.estimator.yaw_source);
+    p.estimator.anchor = e.getEnum("anchor", p.estimator.anchor);
     p.estimator.accelerometer_calibration_time =
         e.getDouble("accelerometer_calibration_time", p.estimator.accelerometer_calibration_time);
     if (!(p.estimator.accelerometer_calibration_time >= 0.0))

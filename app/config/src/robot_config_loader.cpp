@@ -17,11 +17,7 @@ ContactSurfaceConfig readSurface(const YamlNode& n) {
   s.name = n["name"].asString();
   s.frame = n["frame"].asString();
   s.friction = n.getDouble("friction", s.friction);
-  const std::string kind = n.getString("kind", "foot");
-  if (kind == "hand")
-    s.kind = ContactSurfaceConfig::Kind::kHand;
-  else if (kind != "foot")
-    n["kind"].fail("expected 'foot' or 'hand', got '" + kind + "'");
+  s.kind = n.getEnum("kind", s.kind);
   if (s.friction < 0.0) n["friction"].fail("friction coefficient must be >= 0");
   const YamlNode vertices = n["vertices"];
   if (vertices.size() < 3) vertices.fail("a contact polygon needs at least 3 vertices");

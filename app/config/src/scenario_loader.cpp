@@ -97,17 +97,7 @@ StaticBox readBox(const YamlNode& n, double default_friction) {
 void readWorldMap(const YamlNode& n, WorldConfig& w) {
   n.allowOnly(
       {"type", "floor_friction", "obstacle_friction", "scaffold", "uneven", "guardrail", "boxes"});
-  const std::string type = n.getString("type", "flat");
-  if (type == "flat")
-    w.kind = WorldKind::Flat;
-  else if (type == "scaffold")
-    w.kind = WorldKind::Scaffold;
-  else if (type == "uneven")
-    w.kind = WorldKind::Uneven;
-  else if (type == "guardrail")
-    w.kind = WorldKind::Guardrail;
-  else
-    n["type"].fail("unknown world type '" + type + "' (known: flat, scaffold, uneven, guardrail)");
+  w.kind = n.getEnum("type", WorldKind::kFlat);
   w.floor_friction = nonNegative(n, "floor_friction", w.floor_friction);
   w.obstacle_friction = nonNegative(n, "obstacle_friction", w.obstacle_friction);
   if (n.has("scaffold")) readScaffold(n["scaffold"], w.scaffold);
@@ -171,13 +161,7 @@ void readHoldController(const YamlNode& n, const RobotConfig& robot, ControllerC
   p.gravity_compensation = n.getBool("gravity_compensation", p.gravity_compensation);
   if (n.has("support_surfaces"))
     p.support_surfaces = readSurfaceNames(n["support_surfaces"], robot);
-  const std::string target = n.getString("target", "start");
-  if (target == "start")
-    p.target = JointHoldParams::Target::Start;
-  else if (target == "default")
-    p.target = JointHoldParams::Target::Default;
-  else
-    n["target"].fail("expected 'start' or 'default', got '" + target + "'");
+  p.target = n.getEnum("target", JointHoldParams::Target::kStart);
   if (n.has("posture")) readPosture(n["posture"], p.posture);
 }
 

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "mcid/core/enum_names.hpp"
+
 namespace mcid::config {
 
 class YamlNode {
@@ -52,6 +54,18 @@ class YamlNode {
   int getInt(const std::string& key, int fallback) const;
   bool getBool(const std::string& key, bool fallback) const;
   std::string getString(const std::string& key, const std::string& fallback) const;
+
+  /// A scalar naming an enumerator of E (its MCID_ENUM_NAMES); the error lists the names.
+  template <NamedEnum E>
+  E asEnum() const {
+    const std::string name = asString();
+    if (const auto value = enumFromString<E>(name)) return *value;
+    fail("expected one of " + enumNameList<E>() + ", got '" + name + "'");
+  }
+  template <NamedEnum E>
+  E getEnum(const std::string& key, E fallback) const {
+    return has(key) ? (*this)[key].asEnum<E>() : fallback;
+  }
 
   /// Rejects any key not in `allowed` (typos must not be silently ignored).
   void allowOnly(std::initializer_list<std::string_view> allowed) const;

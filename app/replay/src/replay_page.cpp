@@ -64,20 +64,20 @@ Json shapeJson(const CollisionShape& shape, const RobotConfig& robot) {
   j["position"] = vec(shape.placement.translation);
   j["quaternion"] = quat(shape.placement.rotation);
   switch (shape.kind) {
-    case CollisionShape::Kind::Box:
+    case CollisionShape::Kind::kBox:
       j["type"] = "box";
       j["size"] = vec(shape.box_size);
       break;
-    case CollisionShape::Kind::Cylinder:
+    case CollisionShape::Kind::kCylinder:
       j["type"] = "cylinder";
       j["radius"] = shape.radius;
       j["length"] = shape.length;
       break;
-    case CollisionShape::Kind::Sphere:
+    case CollisionShape::Kind::kSphere:
       j["type"] = "sphere";
       j["radius"] = shape.radius;
       break;
-    case CollisionShape::Kind::Mesh: {
+    case CollisionShape::Kind::kMesh: {
       // The plant's collider: the convex hull of these points (scaled, in the shape's frame).
       j["type"] = "convex";
       std::vector<double> points;

@@ -18,10 +18,12 @@
 #include <Eigen/Core>
 
 #include "mcid/bullet_sim/log_buffer.hpp"
+#include "mcid/core/enum_names.hpp"
 
 namespace mcid {
 
-enum class LogFormat { Hdf5, Csv };
+enum class LogFormat { kHdf5, kCsv };
+MCID_ENUM_NAMES(LogFormat, {LogFormat::kHdf5, "h5"}, {LogFormat::kCsv, "csv"});
 
 /// "h5" / "csv" (the file name is log.<extension>).
 const char* logFileExtension(LogFormat format);
@@ -29,7 +31,7 @@ const char* logFileExtension(LogFormat format);
 LogFormat parseLogFormat(const std::string& text, const std::string& what);
 
 struct LogFileOptions {
-  LogFormat format = LogFormat::Hdf5;
+  LogFormat format = LogFormat::kHdf5;
   /// Keep every n-th row pushed (n = control rate / logged rate); 1 keeps every control tick.
   int row_stride = 1;
   /// HDF5: signals as float64 instead of float32 (`time` is always float64). float32 keeps 7

@@ -7,15 +7,21 @@
 #include <Eigen/Core>
 
 #include "mcid/bullet_sim/world_geometry.hpp"
+#include "mcid/core/enum_names.hpp"
 
 namespace mcid {
 
 enum class WorldKind {
-  Flat,       ///< the floor only
-  Scaffold,   ///< 5.1 b: a narrow corridor along +x with guardrails at arm height
-  Uneven,     ///< 5.1 c: seeded uneven tiles and a narrow scaffold entrance
-  Guardrail,  ///< 5.2: a guardrail in front carrying a plate slanted at 45 deg for palm contact
+  kFlat,       ///< the floor only
+  kScaffold,   ///< 5.1 b: a narrow corridor along +x with guardrails at arm height
+  kUneven,     ///< 5.1 c: seeded uneven tiles and a narrow scaffold entrance
+  kGuardrail,  ///< 5.2: a guardrail in front carrying a plate slanted at 45 deg for palm contact
 };
+MCID_ENUM_NAMES(WorldKind,
+                {WorldKind::kFlat, "flat"},
+                {WorldKind::kScaffold, "scaffold"},
+                {WorldKind::kUneven, "uneven"},
+                {WorldKind::kGuardrail, "guardrail"});
 
 /// 5.1 b. Inner width between the guardrails' inner faces; the corridor runs along +x.
 struct ScaffoldParams {
@@ -62,7 +68,7 @@ struct GuardrailParams {
 };
 
 struct WorldConfig {
-  WorldKind kind = WorldKind::Flat;
+  WorldKind kind = WorldKind::kFlat;
   double floor_friction = 1.0;
   /// Coulomb coefficient of the obstacles (guardrails, posts, the entrance frame) with the robot:
   /// a steel scaffold tube against the robot's cover, whose friction the paper does not give.

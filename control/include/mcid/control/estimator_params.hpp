@@ -2,6 +2,7 @@
 // Parameters of the floating-base estimation (floating_base_estimator.hpp, tilt_observer.hpp).
 
 #include "mcid/core/constants.hpp"
+#include "mcid/core/enum_names.hpp"
 
 namespace mcid {
 
@@ -16,6 +17,15 @@ struct TiltObserverParams {
 /// position the estimate gave the contact when it touched down (docs/control.md: a foot that
 /// lands off its plan, e.g. pushed by an arm hit, then no longer shifts the base estimate).
 enum class ContactAnchor { kPlanned, kTouchdown };
+MCID_ENUM_NAMES(ContactAnchor,
+                {ContactAnchor::kPlanned, "planned"},
+                {ContactAnchor::kTouchdown, "touchdown"});
+MCID_ENUM_NAMES(ContactAnchor,
+                {ContactAnchor::kPlanned, "planned"},
+                {ContactAnchor::kTouchdown, "touchdown"});
+MCID_ENUM_NAMES(ContactAnchor,
+                {ContactAnchor::kPlanned, "planned"},
+                {ContactAnchor::kTouchdown, "touchdown"});
 
 struct FloatingBaseEstimatorParams {
   TiltObserverParams tilt;
@@ -32,5 +42,14 @@ struct FloatingBaseEstimatorParams {
   /// IMU as it reads (the presets: see floating_base_estimator.hpp).
   double accelerometer_calibration_time = 0.0;
 };
+MCID_ENUM_NAMES(FloatingBaseEstimatorParams::YawSource,
+                {FloatingBaseEstimatorParams::YawSource::kPlan, "plan"},
+                {FloatingBaseEstimatorParams::YawSource::kGyro, "gyro"});
+MCID_ENUM_NAMES(FloatingBaseEstimatorParams::YawSource,
+                {FloatingBaseEstimatorParams::YawSource::kPlan, "plan"},
+                {FloatingBaseEstimatorParams::YawSource::kGyro, "gyro"});
+MCID_ENUM_NAMES(FloatingBaseEstimatorParams::YawSource,
+                {FloatingBaseEstimatorParams::YawSource::kPlan, "plan"},
+                {FloatingBaseEstimatorParams::YawSource::kGyro, "gyro"});
 
 }  // namespace mcid

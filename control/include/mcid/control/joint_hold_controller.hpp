@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "mcid/control/controller.hpp"
+#include "mcid/core/enum_names.hpp"
 #include "mcid/model/data.hpp"
 #include "mcid/model/model.hpp"
 #include "mcid/model/robot_config.hpp"
@@ -30,10 +31,13 @@ struct JointHoldParams {
   std::vector<std::string> support_surfaces;
   /// The posture held: the joint positions measured at start(), or the robot's default posture;
   /// `posture` overrides named joints on top of either.
-  enum class Target { Start, Default };
-  Target target = Target::Start;
+  enum class Target { kStart, kDefault };
+  Target target = Target::kStart;
   std::vector<std::pair<std::string, double>> posture;
 };
+MCID_ENUM_NAMES(JointHoldParams::Target,
+                {JointHoldParams::Target::kStart, "start"},
+                {JointHoldParams::Target::kDefault, "default"});
 
 class JointHoldController final : public Controller {
  public:

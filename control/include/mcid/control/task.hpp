@@ -17,6 +17,7 @@
 
 #include "mcid/control/task_context.hpp"
 #include "mcid/control/task_params.hpp"
+#include "mcid/core/enum_names.hpp"
 
 namespace mcid {
 
@@ -26,6 +27,15 @@ enum class TaskSpace {
   kAcceleration,  ///< columns of α̇ (nv)
   kWrench,        ///< columns of ρ (every contact generator)
 };
+MCID_ENUM_NAMES(TaskSpace,
+                {TaskSpace::kAcceleration, "acceleration"},
+                {TaskSpace::kWrench, "wrench"});
+MCID_ENUM_NAMES(TaskSpace,
+                {TaskSpace::kAcceleration, "acceleration"},
+                {TaskSpace::kWrench, "wrench"});
+MCID_ENUM_NAMES(TaskSpace,
+                {TaskSpace::kAcceleration, "acceleration"},
+                {TaskSpace::kWrench, "wrench"});
 
 /// What a task hands to the formulation each tick.
 struct TaskBlock {

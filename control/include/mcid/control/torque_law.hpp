@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "mcid/control/anti_windup.hpp"
+#include "mcid/core/enum_names.hpp"
 #include "mcid/model/model.hpp"
 
 namespace mcid {
@@ -31,6 +32,12 @@ struct TorqueLawParams {
   /// light, nearly coaxial joints breaks (docs/your_robot.md).
   std::vector<std::pair<std::string, double>> rotor_inertia_joints;
 };
+MCID_ENUM_NAMES(TorqueLawParams::Gain,
+                {TorqueLawParams::Gain::kDiagonalMass, "diagonal_mass"},
+                {TorqueLawParams::Gain::kFullMass, "full_mass"});
+MCID_ENUM_NAMES(TorqueLawParams::Gain,
+                {TorqueLawParams::Gain::kDiagonalMass, "diagonal_mass"},
+                {TorqueLawParams::Gain::kFullMass, "full_mass"});
 
 /// The per-joint J_r (model joint order) of `params`. Throws InputError naming a joint or
 /// pattern that matches no joint of the model, or a negative value.

@@ -6,13 +6,14 @@
 
 #include <Eigen/Core>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/model/spatial.hpp"
 
 namespace mcid {
 
 struct CollisionShape {
-  enum class Kind { Box, Cylinder, Sphere, Mesh };
-  Kind kind = Kind::Box;
+  enum class Kind { kBox, kCylinder, kSphere, kMesh };
+  Kind kind = Kind::kBox;
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  ///< full edge lengths (Box)
   double radius = 0.0;                                 ///< Cylinder, Sphere
   double length = 0.0;                                 ///< Cylinder, along its z axis
@@ -22,5 +23,15 @@ struct CollisionShape {
   Transform placement;
   std::string link;  ///< the URDF link it came from (may be a link merged into the body)
 };
+MCID_ENUM_NAMES(CollisionShape::Kind,
+                {CollisionShape::Kind::kBox, "box"},
+                {CollisionShape::Kind::kCylinder, "cylinder"},
+                {CollisionShape::Kind::kSphere, "sphere"},
+                {CollisionShape::Kind::kMesh, "mesh"});
+MCID_ENUM_NAMES(CollisionShape::Kind,
+                {CollisionShape::Kind::kBox, "box"},
+                {CollisionShape::Kind::kCylinder, "cylinder"},
+                {CollisionShape::Kind::kSphere, "sphere"},
+                {CollisionShape::Kind::kMesh, "mesh"});
 
 }  // namespace mcid

@@ -6,23 +6,27 @@
 
 #include <Eigen/Core>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/model/spatial.hpp"
 
 namespace mcid {
 
 enum class JointType {
-  Fixed,  ///< root of a fixed-base model: no degree of freedom
-  Free,  ///< floating base: q = [p (3); quaternion x, y, z, w (4)], α = [v (3); ω (3)], world frame
-  Revolute,   ///< one angle about `axis` (URDF revolute and continuous)
-  Prismatic,  ///< one displacement along `axis`
+  kFixed,  ///< root of a fixed-base model: no degree of freedom
+  kFree,   ///< floating base: q = [p (3); quaternion x, y, z, w (4)], α = [v (3); ω (3)], world
+           ///< frame
+  kRevolute,   ///< one angle about `axis` (URDF revolute and continuous)
+  kPrismatic,  ///< one displacement along `axis`
 };
-
-/// "fixed", "free", "revolute", "prismatic".
-const char* jointTypeName(JointType type);
+MCID_ENUM_NAMES(JointType,
+                {JointType::kFixed, "fixed"},
+                {JointType::kFree, "free"},
+                {JointType::kRevolute, "revolute"},
+                {JointType::kPrismatic, "prismatic"});
 
 struct Joint {
   std::string name;  ///< URDF joint name; "root_joint" for the floating base
-  JointType type = JointType::Revolute;
+  JointType type = JointType::kRevolute;
   /// Unit axis in the child body frame (= the joint frame, as in URDF).
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// Pose of the child body frame in the parent body frame at zero joint position.
@@ -41,8 +45,8 @@ struct Joint {
   double damping = 0.0;
   double friction = 0.0;
 
-  int nq() const { return type == JointType::Free ? 7 : type == JointType::Fixed ? 0 : 1; }
-  int nv() const { return type == JointType::Free ? 6 : type == JointType::Fixed ? 0 : 1; }
+  int nq() const { return type == JointType::kFree ? 7 : type == JointType::kFixed ? 0 : 1; }
+  int nv() const { return type == JointType::kFree ? 6 : type == JointType::kFixed ? 0 : 1; }
 };
 
 }  // namespace mcid

@@ -57,7 +57,7 @@ class Model {
   const std::string& name() const { return name_; }
   int nq() const { return nq_; }
   int nv() const { return nv_; }
-  bool hasFloatingBase() const { return bodies_[0].joint.type == JointType::Free; }
+  bool hasFloatingBase() const { return bodies_[0].joint.type == JointType::kFree; }
 
   int bodyCount() const { return static_cast<int>(bodies_.size()); }
   const std::vector<Body>& bodies() const { return bodies_; }

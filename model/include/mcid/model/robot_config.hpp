@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/model/mesh.hpp"
 
 namespace mcid {
@@ -25,6 +26,12 @@ struct ContactSurfaceConfig {
   double friction = 0.7;    ///< Coulomb coefficient mu used for the friction pyramid
   Kind kind = Kind::kFoot;  ///< which of the controller's foot or hand parameters apply
 };
+MCID_ENUM_NAMES(ContactSurfaceConfig::Kind,
+                {ContactSurfaceConfig::Kind::kFoot, "foot"},
+                {ContactSurfaceConfig::Kind::kHand, "hand"});
+MCID_ENUM_NAMES(ContactSurfaceConfig::Kind,
+                {ContactSurfaceConfig::Kind::kFoot, "foot"},
+                {ContactSurfaceConfig::Kind::kHand, "hand"});
 
 /// A 6-axis force/torque sensor. It measures the wrench that the part of the robot beyond the
 /// sensor (towards `surface`) receives from the environment, expressed in the sensor frame.

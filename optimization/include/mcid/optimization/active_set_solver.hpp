@@ -25,7 +25,7 @@ class ActiveSetSolver final : public QpSolver {
   ActiveSetSolver& operator=(ActiveSetSolver&&) noexcept;
 
   std::string_view name() const override { return "active-set"; }
-  QpBackend backend() const override { return QpBackend::active_set; }
+  QpBackend backend() const override { return QpBackend::kActiveSet; }
   void setup(const QpStructure& structure, const QpSettings& settings) override;
   const QpResult& solve(const DenseQp& qp, WarmStart warm) override;
   void setTimeLimit(double time_limit_us) override;

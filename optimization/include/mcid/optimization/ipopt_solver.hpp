@@ -18,7 +18,7 @@ class IpoptSolver final : public QpSolver {
   IpoptSolver& operator=(IpoptSolver&&) noexcept;
 
   std::string_view name() const override { return "ipopt"; }
-  QpBackend backend() const override { return QpBackend::ipopt; }
+  QpBackend backend() const override { return QpBackend::kIpopt; }
   void setup(const QpStructure& structure, const QpSettings& settings) override;
   const QpResult& solve(const DenseQp& qp, WarmStart warm) override;
   /// Per solve, Ipopt's max_cpu_time is set to this budget, and an iteration callback stops it

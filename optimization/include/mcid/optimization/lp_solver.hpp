@@ -14,21 +14,29 @@
 
 #include <Eigen/Core>
 
+#include "mcid/core/enum_names.hpp"
+
 namespace mcid {
 
-enum class LpSense { minimize, maximize };
+enum class LpSense { kMinimize, kMaximize };
+MCID_ENUM_NAMES(LpSense, {LpSense::kMinimize, "minimize"}, {LpSense::kMaximize, "maximize"});
 
 /// Outcome of one solve. Only `optimal` carries a meaningful solution.
 enum class LpStatus {
-  optimal,
-  infeasible,
-  unbounded,
-  iteration_limit,
-  numerical_error,
-  not_set_up
+  kOptimal,
+  kInfeasible,
+  kUnbounded,
+  kIterationLimit,
+  kNumericalError,
+  kNotSetUp
 };
-
-std::string_view toString(LpStatus status);
+MCID_ENUM_NAMES(LpStatus,
+                {LpStatus::kOptimal, "optimal"},
+                {LpStatus::kInfeasible, "infeasible"},
+                {LpStatus::kUnbounded, "unbounded"},
+                {LpStatus::kIterationLimit, "iteration_limit"},
+                {LpStatus::kNumericalError, "numerical_error"},
+                {LpStatus::kNotSetUp, "not_set_up"});
 
 inline constexpr double kLpInfinity = std::numeric_limits<double>::infinity();
 
@@ -38,7 +46,7 @@ struct LpProblem {
   Eigen::VectorXd row_lower, row_upper;
   Eigen::VectorXd col_lower, col_upper;
   Eigen::VectorXd objective;
-  LpSense sense = LpSense::minimize;
+  LpSense sense = LpSense::kMinimize;
 };
 
 struct LpSettings {
@@ -47,7 +55,7 @@ struct LpSettings {
 };
 
 struct LpResult {
-  LpStatus status = LpStatus::not_set_up;
+  LpStatus status = LpStatus::kNotSetUp;
   double objective_value = 0.0;
   Eigen::VectorXd x;   ///< primal solution (cols entries)
   int iterations = 0;  ///< simplex iterations of this solve
@@ -55,12 +63,11 @@ struct LpResult {
 
 /// The LP engines behind LpSolver. Callers name theirs explicitly (see FeasibleRegionSettings).
 enum class LpBackend {
-  glpk,           ///< GLPK's primal simplex (GlpkLpSolver): any size, sparse
-  dense_simplex,  ///< mcid's dense bounded simplex (DenseSimplexLpSolver): small LPs, fast warm
+  kGlpk,          ///< GLPK's primal simplex (GlpkLpSolver): any size, sparse
+  kDenseSimplex,  ///< mcid's dense bounded simplex (DenseSimplexLpSolver): small LPs, fast warm
                   ///< starts
 };
-
-std::string_view toString(LpBackend backend);
+MCID_ENUM_NAMES(LpBackend, {LpBackend::kGlpk, "glpk"}, {LpBackend::kDenseSimplex, "dense-simplex"});
 
 class LpSolver {
  public:

@@ -9,23 +9,25 @@
 
 #include <Eigen/Core>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/optimization/qp_structure.hpp"
 
 namespace mcid {
 
 /// How a task enters the QP handed to the solvers.
 enum class TaskForm {
-  summed,    ///< AᵀW²A and −AᵀW²b summed into H and g (the default)
-  factored,  ///< kept as the rows W A, W b of DenseQp::A_ls, b_ls, never summed into H: for
-             ///< weights that dwarf the others and γ (Table 2's 1e10 CoM task)
+  kSummed,    ///< AᵀW²A and −AᵀW²b summed into H and g (the default)
+  kFactored,  ///< kept as the rows W A, W b of DenseQp::A_ls, b_ls, never summed into H: for
+              ///< weights that dwarf the others and γ (Table 2's 1e10 CoM task)
 };
+MCID_ENUM_NAMES(TaskForm, {TaskForm::kSummed, "summed"}, {TaskForm::kFactored, "factored"});
 
 struct QpBlock {
   std::string name;
   Eigen::Index rows = 0;
   std::vector<Eigen::Index> columns;  ///< sorted, unique
   Eigen::Index first_row = 0;         ///< offset among the rows of its kind
-  TaskForm form = TaskForm::summed;   ///< tasks only
+  TaskForm form = TaskForm::kSummed;  ///< tasks only
   Eigen::Index first_ls_row = -1;     ///< factored tasks: offset among the rows of A_ls
 };
 
@@ -38,7 +40,7 @@ class QpPattern {
   Eigen::Index addTask(std::string name,
                        Eigen::Index rows,
                        std::vector<Eigen::Index> columns,
-                       TaskForm form = TaskForm::summed);
+                       TaskForm form = TaskForm::kSummed);
   Eigen::Index addEqualities(std::string name,
                              Eigen::Index rows,
                              std::vector<Eigen::Index> columns);

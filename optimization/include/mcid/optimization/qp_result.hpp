@@ -8,19 +8,32 @@
 
 #include <Eigen/Core>
 
+#include "mcid/core/enum_names.hpp"
+
 namespace mcid {
 
 enum class QpStatus {
-  solved,
-  infeasible,
-  max_iterations,
-  time_limit,
-  numerical_error,
-  invalid_input
+  kSolved,
+  kInfeasible,
+  kMaxIterations,
+  kTimeLimit,
+  kNumericalError,
+  kInvalidInput
 };
+MCID_ENUM_NAMES(QpStatus,
+                {QpStatus::kSolved, "solved"},
+                {QpStatus::kInfeasible, "infeasible"},
+                {QpStatus::kMaxIterations, "max_iterations"},
+                {QpStatus::kTimeLimit, "time_limit"},
+                {QpStatus::kNumericalError, "numerical_error"},
+                {QpStatus::kInvalidInput, "invalid_input"});
 
 /// Which solver produced a result (for the fallback chain: which one answered, or none).
-enum class QpBackend { none, active_set, ipopt };
+enum class QpBackend { kNone, kActiveSet, kIpopt };
+MCID_ENUM_NAMES(QpBackend,
+                {QpBackend::kNone, "none"},
+                {QpBackend::kActiveSet, "active-set"},
+                {QpBackend::kIpopt, "ipopt"});
 
 /// Relative KKT residuals (dimensionless; see kkt.hpp for the exact scaling).
 struct KktResiduals {
@@ -30,10 +43,10 @@ struct KktResiduals {
 };
 
 struct QpResult {
-  QpStatus status = QpStatus::invalid_input;
-  QpBackend backend = QpBackend::none;         ///< who answered (none when all failed)
-  QpStatus primary_status = QpStatus::solved;  ///< fallback only: the primary's status
-  bool used_fallback = false;                  ///< fallback only: the secondary was called
+  QpStatus status = QpStatus::kInvalidInput;
+  QpBackend backend = QpBackend::kNone;         ///< who answered (none when all failed)
+  QpStatus primary_status = QpStatus::kSolved;  ///< fallback only: the primary's status
+  bool used_fallback = false;                   ///< fallback only: the secondary was called
   bool cold_retry =
       false;             ///< fallback only: the primary's warm solve failed and it was retried cold
   Eigen::VectorXd x;     ///< n
@@ -46,11 +59,8 @@ struct QpResult {
   double solve_us = 0.0;            ///< wall-clock time of solve()
   std::array<char, 160> message{};  ///< why the status is not `solved` (empty otherwise)
 
-  bool solved() const { return status == QpStatus::solved; }
+  bool solved() const { return status == QpStatus::kSolved; }
   std::string_view messageView() const { return std::string_view(message.data()); }
 };
-
-std::string_view toString(QpStatus status);
-std::string_view toString(QpBackend backend);
 
 }  // namespace mcid

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string_view>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/optimization/dense_qp.hpp"
 #include "mcid/optimization/qp_result.hpp"
 #include "mcid/optimization/qp_settings.hpp"
@@ -14,9 +15,10 @@
 namespace mcid {
 
 enum class WarmStart {
-  none,           ///< cold: ignore any previous solve
-  from_previous,  ///< start from the previous solve's active set / primal-dual point
+  kNone,          ///< cold: ignore any previous solve
+  kFromPrevious,  ///< start from the previous solve's active set / primal-dual point
 };
+MCID_ENUM_NAMES(WarmStart, {WarmStart::kNone, "none"}, {WarmStart::kFromPrevious, "from_previous"});
 
 class QpSolver {
  public:

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/planning/centroidal_reference.hpp"
 #include "mcid/planning/contact_plan.hpp"
 #include "mcid/planning/polygon.hpp"
@@ -59,6 +60,11 @@ struct ComTrajectorySettings {
   double constraint_tolerance = 1e-6;  ///< m: a constraint counts as violated beyond this
   int max_constraint_rounds = 6;       ///< working-set rounds of the constrained solve
 };
+MCID_ENUM_NAMES(ComTrajectorySettings::ConstrainedAlgorithm,
+                {ComTrajectorySettings::ConstrainedAlgorithm::kAugmentedLagrangian,
+                 "augmented_lagrangian"},
+                {ComTrajectorySettings::ConstrainedAlgorithm::kMma, "mma"},
+                {ComTrajectorySettings::ConstrainedAlgorithm::kCcsaq, "ccsaq"});
 
 class ComTrajectoryProblem {
  public:
@@ -97,6 +103,10 @@ class ComTrajectoryProblem {
     double z_plan = 0.0, z_plan_acc = 0.0;  // the plan's height profile (and z̈)
   };
   enum class Kind { kZmp, kCom, kPendulum };
+  MCID_ENUM_NAMES_IN_CLASS(Kind,
+                           {Kind::kZmp, "zmp"},
+                           {Kind::kCom, "com"},
+                           {Kind::kPendulum, "pendulum"});
   struct Constraint {
     Kind kind = Kind::kZmp;
     int sample = 0;

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "mcid/core/constants.hpp"
+#include "mcid/core/enum_names.hpp"
 #include "mcid/optimization/lp_solver.hpp"
 #include "mcid/planning/contact_surface.hpp"
 #include "mcid/planning/polygon.hpp"
@@ -43,11 +44,15 @@ void validateStance(const StaticStance& stance);
 
 /// Which open edge of the inner polygon the next support LP refines.
 enum class EdgeOrder {
-  automatic,            ///< angular_sweep in exact mode, largest_uncertainty with an area tolerance
-  angular_sweep,        ///< the edges in turn around the polygon: each LP's direction lies next to
+  kAutomatic,           ///< kAngularSweep in exact mode, kLargestUncertainty with an area tolerance
+  kAngularSweep,        ///< the edges in turn around the polygon: each LP's direction lies next to
                         ///< the previous one, so a warm-started engine needs few pivots
-  largest_uncertainty,  ///< the edge of largest uncertainty area first: the best early stop
+  kLargestUncertainty,  ///< the edge of largest uncertainty area first: the best early stop
 };
+MCID_ENUM_NAMES(EdgeOrder,
+                {EdgeOrder::kAutomatic, "automatic"},
+                {EdgeOrder::kAngularSweep, "angular_sweep"},
+                {EdgeOrder::kLargestUncertainty, "largest_uncertainty"});
 
 struct FeasibleRegionSettings {
   /// An edge is final when the support in its outward normal exceeds it by at most this (m).
@@ -57,7 +62,7 @@ struct FeasibleRegionSettings {
   int max_lps = 2000;
   /// Exact mode refines every edge until it is final, so the order does not change the polygon
   /// (nor the LP count), only the LPs' warm starts.
-  EdgeOrder edge_order = EdgeOrder::automatic;
+  EdgeOrder edge_order = EdgeOrder::kAutomatic;
   /// Half-size (m) of the CoM search box around the contacts; a region touching it is reported
   /// `unbounded`.
   double max_extent = 10.0;
@@ -65,23 +70,28 @@ struct FeasibleRegionSettings {
   /// objective, so mcid's dense simplex answers each from the previous vertex in a few pivots
   /// (bench_planning times both on a humanoid's torque-limited region); GLPK stays available as
   /// the independent engine.
-  LpBackend lp_backend = LpBackend::dense_simplex;
+  LpBackend lp_backend = LpBackend::kDenseSimplex;
   LpSettings lp;
 };
 
 enum class RegionStatus {
-  ok,          ///< polygon found
-  degenerate,  ///< found, but with (near) zero area: a segment or a point
-  empty,       ///< no CoM position admits static equilibrium
-  unbounded,   ///< the region reaches the search box (e.g. opposing walls with friction)
-  lp_limit,    ///< max_lps reached before convergence; the inner polygon is still valid
-  lp_failure,  ///< an LP failed numerically
+  kOk,          ///< polygon found
+  kDegenerate,  ///< found, but with (near) zero area: a segment or a point
+  kEmpty,       ///< no CoM position admits static equilibrium
+  kUnbounded,   ///< the region reaches the search box (e.g. opposing walls with friction)
+  kLpLimit,     ///< max_lps reached before convergence; the inner polygon is still valid
+  kLpFailure,   ///< an LP failed numerically
 };
-
-const char* toString(RegionStatus status);
+MCID_ENUM_NAMES(RegionStatus,
+                {RegionStatus::kOk, "ok"},
+                {RegionStatus::kDegenerate, "degenerate"},
+                {RegionStatus::kEmpty, "empty"},
+                {RegionStatus::kUnbounded, "unbounded"},
+                {RegionStatus::kLpLimit, "lp_limit"},
+                {RegionStatus::kLpFailure, "lp_failure"});
 
 struct FeasibleRegion {
-  RegionStatus status = RegionStatus::empty;
+  RegionStatus status = RegionStatus::kEmpty;
   Polygon2d vertices;  ///< counter-clockwise, in the world xy plane (inner polygon)
   Polygon2d outer;     ///< intersection of the support half-planes found (⊇ the region)
   int lp_count = 0;    ///< LPs solved
@@ -96,6 +106,6 @@ FeasibleRegion computeFeasibleRegion(const StaticStance& stance,
 bool isStaticallyFeasible(const StaticStance& stance,
                           const Eigen::Vector2d& com_xy,
                           const LpSettings& settings = {},
-                          LpBackend backend = LpBackend::dense_simplex);
+                          LpBackend backend = LpBackend::kDenseSimplex);
 
 }  // namespace mcid

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/planning/contact_plan.hpp"
 
 namespace mcid {
@@ -23,7 +24,13 @@ struct PlanClockSettings {
   double catch_up_time = 0.1;  ///< s of wall time over which an early landing is caught up
 };
 
-enum class ClockEvent { none, early_touchdown, hold_for_touchdown, touchdown, hold_timeout };
+enum class ClockEvent { kNone, kEarlyTouchdown, kHoldForTouchdown, kTouchdown, kHoldTimeout };
+MCID_ENUM_NAMES(ClockEvent,
+                {ClockEvent::kNone, "none"},
+                {ClockEvent::kEarlyTouchdown, "early_touchdown"},
+                {ClockEvent::kHoldForTouchdown, "hold_for_touchdown"},
+                {ClockEvent::kTouchdown, "touchdown"},
+                {ClockEvent::kHoldTimeout, "hold_timeout"});
 
 class PlanClock {
  public:
@@ -60,7 +67,7 @@ class PlanClock {
   double skip_left_ = 0.0, skip_rate_ = 0.0;  // pending catch-up and its extra rate
   int holding_ = -1;                          // landing being waited for
   double held_ = 0.0;                         // wall time spent holding it
-  ClockEvent last_event_ = ClockEvent::none;
+  ClockEvent last_event_ = ClockEvent::kNone;
 };
 
 }  // namespace mcid

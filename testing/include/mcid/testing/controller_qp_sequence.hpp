@@ -9,6 +9,7 @@
 
 #include <memory>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/optimization/dense_qp.hpp"
 #include "mcid/optimization/qp_problem.hpp"
 
@@ -16,9 +17,12 @@ namespace mcid {
 
 /// Which tasks the QPs have.
 enum class ControllerQpTasks {
-  table2,         ///< the controller's task set with Table 2's weights (every joint postured)
-  random_sparse,  ///< issue 10.1's ill-conditioned class, see below
+  kTable2,        ///< the controller's task set with Table 2's weights (every joint postured)
+  kRandomSparse,  ///< issue 10.1's ill-conditioned class, see below
 };
+MCID_ENUM_NAMES(ControllerQpTasks,
+                {ControllerQpTasks::kTable2, "table2"},
+                {ControllerQpTasks::kRandomSparse, "random_sparse"});
 
 /// `random_sparse`: the CoM task's 2–3 rows at 1e10 over every α̇ column, the posture task on a
 /// random subset of the joints only, and random sparse task blocks (1–6 rows over 2–12 random
@@ -31,8 +35,8 @@ struct ControllerQpOptions {
   bool hands_fixed = false;  ///< contacts = 4 only: hand generators fixed out (lb = ub = 0)
   double drift = 0.01;       ///< relative change of every datum per tick
   unsigned seed = 1;
-  ControllerQpTasks tasks = ControllerQpTasks::table2;
-  /// Tasks whose weight reaches this are factored (TaskForm::factored: rows of DenseQp::A_ls),
+  ControllerQpTasks tasks = ControllerQpTasks::kTable2;
+  /// Tasks whose weight reaches this are factored (TaskForm::kFactored: rows of DenseQp::A_ls),
   /// the others summed into H. The default factors the 1e10 rows only; +infinity forms the whole
   /// Hessian, 0 factors every task (H = γI): the three routes of docs/optimization.md.
   double factored_weight = 1e6;
