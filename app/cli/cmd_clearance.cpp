@@ -26,7 +26,8 @@ const char* const kClearanceUsage =
     "\n"
     "The robot's width (world y) at the scenario's start posture — the posture the controller's\n"
     "posture task then holds — within the height band of every passage of the scenario's world\n"
-    "(scaffold guardrails, entrance posts), from the collision shapes the plant uses, and the\n"
+    "(scaffold guardrails, entrance posts), from the collision shapes the plant uses (boxes,\n"
+    "cylinders, spheres, mesh convex hulls), and the\n"
     "clearance per side that leaves (inner face minus the robot's reach, each side).\n"
     "  --set K=V       override a scalar of the scenario file (e.g. --set "
     "world.scaffold.width=0.9)\n"
@@ -67,9 +68,11 @@ int run(const ClearanceLine& line) {
   const Model model = buildModelFromUrdf(s.robot.urdf_path);
   Eigen::VectorXd q;
   WorldGeometry world;
+  CollisionHullPoints hulls;  // the mesh colliders, as the plant builds them
   try {
     q = initialConfiguration(model, s.robot, s.initial_state);
     world = buildWorld(s.world, s.seed);
+    hulls = loadCollisionHullPoints(model, s.robot.urdf_path, s.robot.meshes);
   } catch (const ModelError& e) {
     throw ConfigError(s.file + ": " + e.what());
   } catch (const InputError& e) {
@@ -84,7 +87,8 @@ int run(const ClearanceLine& line) {
   std::string text = s.name + ": the robot at its start posture\n";
   int skipped = 0;
   for (const Passage& p : world.passages) {
-    const SlabExtent e = collisionExtentInSlab(model, data, p.z_min, p.z_max);
+    const SlabExtent e =
+        collisionExtentInSlab(model, data, p.z_min, p.z_max, Eigen::Vector3d::UnitY(), &hulls);
     skipped = e.skipped_meshes;
     nlohmann::ordered_json j;
     j["name"] = p.name;
@@ -114,7 +118,8 @@ int run(const ClearanceLine& line) {
     const auto z = parseNumberList(slab, "--slab " + slab);
     if (z.size() != 2 || !(z[0] <= z[1]))
       throw UsageError("--slab " + slab + ": expected Z0,Z1 with Z0 <= Z1");
-    const SlabExtent e = collisionExtentInSlab(model, data, z[0], z[1]);
+    const SlabExtent e =
+        collisionExtentInSlab(model, data, z[0], z[1], Eigen::Vector3d::UnitY(), &hulls);
     skipped = e.skipped_meshes;
     nlohmann::ordered_json j;
     j["z_min"] = z[0];
@@ -128,8 +133,7 @@ int run(const ClearanceLine& line) {
   if (world.passages.empty() && line.slabs.empty())
     text += "  (the world has no passage; give --slab Z0,Z1)\n";
   if (skipped > 0)
-    text +=
-        "  note: " + std::to_string(skipped) + " mesh collision shapes carry no geometry here\n";
+    text += "  note: " + std::to_string(skipped) + " mesh collision shapes have no hull points\n";
   out["skipped_meshes"] = skipped;
   if (line.json)
     std::cout << out.dump(2) << "\n";

@@ -47,7 +47,10 @@ def check(root):
                 if m.group(1) == "Enum":
                     continue  # the macro's own definition
                 entries = ENTRY.findall(m.group(2))
-                tables[(rel, m.group(1).split("::")[-1])] = (rel, entries)
+                key = (rel, m.group(1).split("::")[-1])
+                if key in tables:
+                    errors.append(f"{rel}: two MCID_ENUM_NAMES tables for {m.group(1)}")
+                tables[key] = (rel, entries)
             for m in HAND_WRITTEN.finditer(text):
                 if any(name == m.group(1) for _, name in list(enums) + list(tables)):
                     errors.append(f"{rel}: a hand-written name function for {m.group(1)}: "
@@ -84,6 +87,9 @@ def self_test():
         "table misses an enumerator": ("planning/include/c.hpp",
                                        'enum class C { kOne, kTwo };\n'
                                        'MCID_ENUM_NAMES(C, {C::kOne, "one"});\n'),
+        "two tables": ("model/include/g.hpp",
+                       'enum class G { kOne };\nMCID_ENUM_NAMES(G, {G::kOne, "one"});\n'
+                       'MCID_ENUM_NAMES(G, {G::kOne, "one"});\n'),
         "CamelCase name": ("core/include/d.hpp",
                            'enum class D { kOne };\nMCID_ENUM_NAMES(D, {D::kOne, "One"});\n'),
         "hand-written toString": ("optimization/src/e.cpp",

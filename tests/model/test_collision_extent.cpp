@@ -1,5 +1,6 @@
 // collisionExtentInSlab: the robot's width inside a horizontal slab, against closed forms for
-// boxes (axis-aligned and tilted), spheres and cylinders, and on TALOS (mirror symmetry).
+// boxes (axis-aligned and tilted), spheres, cylinders and mesh hulls (a box's corners among
+// interior points), and on TALOS and JVRC-1, whose colliders are meshes (mirror symmetry).
 #include <cmath>
 
 #include "model_test_utils.hpp"
@@ -94,6 +95,58 @@ TEST(CollisionExtent, TalosIsMirrorSymmetricAtItsDefaultPosture) {
   EXPECT_NE(m.body(e.max_body).name.find("left"), std::string::npos);  // +y is TALOS's left
   EXPECT_NE(m.body(e.min_body).name.find("right"), std::string::npos);
   EXPECT_EQ(e.skipped_meshes, 0);
+}
+
+TEST(CollisionExtent, MeshHullIsExactlyTheBoxItsPointsSpan) {
+  // The tilted box above as a mesh collider: its 8 corners among 200 points inside it. The hull's
+  // extent is the box's closed form; without hull points the mesh is skipped and counted.
+  const Model m = oneShape(R"(<origin rpy="0.7853981633974483 0 0"/>
+      <geometry><mesh filename="not_read.stl"/></geometry>)");
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 8; ++i)
+    points.emplace_back((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.1 : -0.1, (i & 4) ? 0.1 : -0.1);
+  SeededRng rng(7);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d u = rng.uniformVector(3, -1.0, 1.0);
+    points.push_back(Eigen::Vector3d(0.5, 0.1, 0.1).cwiseProduct(u));
+  }
+  const CollisionHullPoints hulls{{points}};
+  Data data(m);
+  forwardKinematics(m, data, neutralConfiguration(m));
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
+  const double c = 0.1 * std::sqrt(2.0);
+  const SlabExtent e = collisionExtentInSlab(m, data, 0.05, 0.1, y, &hulls);
+  EXPECT_NEAR(e.max, c - 0.05, 1e-12);
+  EXPECT_NEAR(e.min, -(c - 0.05), 1e-12);
+  EXPECT_EQ(e.skipped_meshes, 0);
+  EXPECT_NEAR(collisionExtentInSlab(m, data, -1.0, 1.0, y, &hulls).width(), 2.0 * c, 1e-12);
+  EXPECT_NEAR(collisionExtentInSlab(m, data, -1, 1, Eigen::Vector3d::UnitX(), &hulls).width(), 1.0,
+              1e-12);
+  EXPECT_TRUE(collisionExtentInSlab(m, data, 0.15, 0.2, y, &hulls).empty);  // above the top corner
+  const SlabExtent skipped = collisionExtentInSlab(m, data, -1.0, 1.0);
+  EXPECT_TRUE(skipped.empty);
+  EXPECT_EQ(skipped.skipped_meshes, 1);
+  const CollisionHullPoints wrong{{points, points}};  // two shapes for a one-shape body
+  EXPECT_THROW(collisionExtentInSlab(m, data, 0.0, 1.0, y, &wrong), InputError);
+}
+
+TEST(CollisionExtent, Jvrc1sMeshHullsAreMirrorSymmetricAtItsNeutralPosture) {
+  const Model m = buildModelFromUrdf(jvrc1Urdf());
+  MeshSources sources;
+  sources.collision_hulls =
+      std::string(MCID_SOURCE_ROOT) + "/data/robots/jvrc1/convex/jvrc1/{stem}-ch.txt";
+  const CollisionHullPoints hulls = loadCollisionHullPoints(m, jvrc1Urdf(), sources);
+  Data data(m);
+  Eigen::VectorXd q = neutralConfiguration(m);
+  q[2] = 1.0;
+  forwardKinematics(m, data, q);
+  EXPECT_GT(collisionExtentInSlab(m, data, 0.9, 1.0).skipped_meshes, 10);  // meshes everywhere
+  const SlabExtent e = collisionExtentInSlab(m, data, 0.9, 1.0, Eigen::Vector3d::UnitY(), &hulls);
+  ASSERT_FALSE(e.empty);
+  EXPECT_EQ(e.skipped_meshes, 0);
+  EXPECT_NEAR(e.max, -e.min, 1e-6);  // the hull files are mirror images to their print precision
+  EXPECT_GT(e.width(), 0.3);         // at least the pelvis and thighs
+  EXPECT_LT(e.width(), 1.0);
 }
 
 TEST(CollisionExtent, BadSlabsAndDirectionsAreErrors) {

@@ -8,7 +8,5 @@ namespace mcid {
 /// robot is fixed to the world (every row actuated).
 enum class BaseKind { kFloating, kFixed };
 MCID_ENUM_NAMES(BaseKind, {BaseKind::kFloating, "floating"}, {BaseKind::kFixed, "fixed"});
-MCID_ENUM_NAMES(BaseKind, {BaseKind::kFloating, "floating"}, {BaseKind::kFixed, "fixed"});
-MCID_ENUM_NAMES(BaseKind, {BaseKind::kFloating, "floating"}, {BaseKind::kFixed, "fixed"});
 
 }  // namespace mcid

@@ -20,12 +20,6 @@ enum class ContactAnchor { kPlanned, kTouchdown };
 MCID_ENUM_NAMES(ContactAnchor,
                 {ContactAnchor::kPlanned, "planned"},
                 {ContactAnchor::kTouchdown, "touchdown"});
-MCID_ENUM_NAMES(ContactAnchor,
-                {ContactAnchor::kPlanned, "planned"},
-                {ContactAnchor::kTouchdown, "touchdown"});
-MCID_ENUM_NAMES(ContactAnchor,
-                {ContactAnchor::kPlanned, "planned"},
-                {ContactAnchor::kTouchdown, "touchdown"});
 
 struct FloatingBaseEstimatorParams {
   TiltObserverParams tilt;
@@ -42,12 +36,6 @@ struct FloatingBaseEstimatorParams {
   /// IMU as it reads (the presets: see floating_base_estimator.hpp).
   double accelerometer_calibration_time = 0.0;
 };
-MCID_ENUM_NAMES(FloatingBaseEstimatorParams::YawSource,
-                {FloatingBaseEstimatorParams::YawSource::kPlan, "plan"},
-                {FloatingBaseEstimatorParams::YawSource::kGyro, "gyro"});
-MCID_ENUM_NAMES(FloatingBaseEstimatorParams::YawSource,
-                {FloatingBaseEstimatorParams::YawSource::kPlan, "plan"},
-                {FloatingBaseEstimatorParams::YawSource::kGyro, "gyro"});
 MCID_ENUM_NAMES(FloatingBaseEstimatorParams::YawSource,
                 {FloatingBaseEstimatorParams::YawSource::kPlan, "plan"},
                 {FloatingBaseEstimatorParams::YawSource::kGyro, "gyro"});

@@ -30,12 +30,6 @@ enum class TaskSpace {
 MCID_ENUM_NAMES(TaskSpace,
                 {TaskSpace::kAcceleration, "acceleration"},
                 {TaskSpace::kWrench, "wrench"});
-MCID_ENUM_NAMES(TaskSpace,
-                {TaskSpace::kAcceleration, "acceleration"},
-                {TaskSpace::kWrench, "wrench"});
-MCID_ENUM_NAMES(TaskSpace,
-                {TaskSpace::kAcceleration, "acceleration"},
-                {TaskSpace::kWrench, "wrench"});
 
 /// What a task hands to the formulation each tick.
 struct TaskBlock {

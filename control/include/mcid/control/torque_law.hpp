@@ -35,9 +35,6 @@ struct TorqueLawParams {
 MCID_ENUM_NAMES(TorqueLawParams::Gain,
                 {TorqueLawParams::Gain::kDiagonalMass, "diagonal_mass"},
                 {TorqueLawParams::Gain::kFullMass, "full_mass"});
-MCID_ENUM_NAMES(TorqueLawParams::Gain,
-                {TorqueLawParams::Gain::kDiagonalMass, "diagonal_mass"},
-                {TorqueLawParams::Gain::kFullMass, "full_mass"});
 
 /// The per-joint J_r (model joint order) of `params`. Throws InputError naming a joint or
 /// pattern that matches no joint of the model, or a negative value.

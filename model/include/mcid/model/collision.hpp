@@ -28,10 +28,5 @@ MCID_ENUM_NAMES(CollisionShape::Kind,
                 {CollisionShape::Kind::kCylinder, "cylinder"},
                 {CollisionShape::Kind::kSphere, "sphere"},
                 {CollisionShape::Kind::kMesh, "mesh"});
-MCID_ENUM_NAMES(CollisionShape::Kind,
-                {CollisionShape::Kind::kBox, "box"},
-                {CollisionShape::Kind::kCylinder, "cylinder"},
-                {CollisionShape::Kind::kSphere, "sphere"},
-                {CollisionShape::Kind::kMesh, "mesh"});
 
 }  // namespace mcid

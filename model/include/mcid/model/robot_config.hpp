@@ -29,9 +29,6 @@ struct ContactSurfaceConfig {
 MCID_ENUM_NAMES(ContactSurfaceConfig::Kind,
                 {ContactSurfaceConfig::Kind::kFoot, "foot"},
                 {ContactSurfaceConfig::Kind::kHand, "hand"});
-MCID_ENUM_NAMES(ContactSurfaceConfig::Kind,
-                {ContactSurfaceConfig::Kind::kFoot, "foot"},
-                {ContactSurfaceConfig::Kind::kHand, "hand"});
 
 /// A 6-axis force/torque sensor. It measures the wrench that the part of the robot beyond the
 /// sensor (towards `surface`) receives from the environment, expressed in the sensor frame.
