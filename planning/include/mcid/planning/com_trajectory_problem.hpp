@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "mcid/core/constants.hpp"
 #include "mcid/core/enum_names.hpp"
 #include "mcid/planning/centroidal_reference.hpp"
 #include "mcid/planning/contact_plan.hpp"
@@ -130,7 +131,7 @@ class ComTrajectoryProblem {
   ContactPlan plan_;
   ComTrajectorySettings settings_;
   int segments_ = 0, count_ = 0, free_ = 0, axes_ = 2;
-  double knot_ = 0.0, dt_ = 0.0, gravity_ = 9.81;
+  double knot_ = 0.0, dt_ = 0.0, gravity_ = kDefaultGravity;
   std::vector<Sample> samples_;
   std::vector<Constraint> constraints_;
   Eigen::VectorXd fixed_;  // full control vector with the fixed ends (free entries unused)

@@ -1,0 +1,145 @@
+// QpFormulation (control/qp_formulation.hpp): the QP of eq. 14 keeps the torque law's promises
+// whatever the integral term u_c (eqs. 22–26):
+// - the generalised forces on the floating base vanish: M_b α̇ − D_b ρ + h_b + u_c,b = 0 (eq. 26,
+//   the under-actuation rows carry u_c, so the base is never asked for a torque);
+// - the torque rows include u_c: the torque finally sent, τ = M_j α̇ − D_j ρ + h_j + u_c,j,
+//   stays within [τ_lo, τ_hi], and an active limit moves with u_c.
+// TALOS on both soles at a seeded configuration, with a posture-like task pulling α̇ to a seeded
+// target, solved by the in-house solver; each check is measured against the solution.
+#include <memory>
+#include <vector>
+
+#include "seeded_rng.hpp"
+#include <gtest/gtest.h>
+
+#include "mcid/control/contact_set.hpp"
+#include "mcid/control/qp_formulation.hpp"
+#include "mcid/control/task.hpp"
+#include "mcid/model/all_terms.hpp"
+#include "mcid/model/configuration.hpp"
+#include "mcid/model/urdf_parser.hpp"
+
+namespace mcid::test {
+namespace {
+
+/// α̇ ≈ target on every coordinate (a stand-in for the controller's tasks).
+class AccelerationTarget final : public Task {
+ public:
+  AccelerationTarget(int nv, Eigen::VectorXd target)
+      : Task("acceleration_target",
+             TaskSpace::kAcceleration,
+             nv,
+             nv,
+             1.0,
+             Eigen::VectorXd::Ones(nv)),
+        target_(std::move(target)) {}
+
+ protected:
+  double compute(const TaskContext&) override {
+    A().setIdentity();
+    b() = target_;
+    return 1.0;
+  }
+
+ private:
+  Eigen::VectorXd target_;
+};
+
+std::vector<Eigen::Vector2d> solePolygon() {
+  return {{0.10, 0.05}, {-0.10, 0.05}, {-0.10, -0.05}, {0.10, -0.05}};
+}
+
+class QpFormulationTest : public ::testing::Test {
+ protected:
+  QpFormulationTest()
+      : model_(buildModelFromUrdf(std::string(MCID_SOURCE_ROOT) +
+                                  "/data/robots/talos/talos_wbc.urdf")),
+        contacts_(
+            model_,
+            {{"left_sole", model_.frameIndex("left_sole_link"), solePolygon(), 0.7, -1, 0},
+             {"right_sole", model_.frameIndex("right_sole_link"), solePolygon(), 0.7, -1, 0}}),
+        nj_(model_.jointCount()) {
+    contacts_.setFrameSlots(0);
+    data_ = std::make_unique<Data>(model_, contacts_.trackedFrames());
+    references_ = TaskReferences(nj_, static_cast<int>(contacts_.trackedFrames().size()));
+    SeededRng rng(23);
+    q_ = randomConfiguration(model_, rng.engine(), 0.2);
+    v_ = rng.uniformVector(model_.nv(), -0.5, 0.5);
+    computeAllTerms(model_, *data_, q_, v_);
+    for (int c = 0; c < contacts_.size(); ++c) {
+      contacts_.state(c).enabled = true;
+      contacts_.state(c).activation = 1.0;
+    }
+    contacts_.updateKinematics(model_, *data_);
+    task_ = std::make_unique<AccelerationTarget>(model_.nv(),
+                                                 rng.uniformVector(model_.nv(), -2.0, 2.0));
+    QpFormulationParams params;
+    params.solver = "active-set";
+    formulation_ = std::make_unique<QpFormulation>(
+        model_, contacts_, std::vector<const Task*>{task_.get()}, 0, params);
+    task_->update({model_, *data_, q_, v_, contacts_, references_, 1e-3});
+    formulation_->writeTasks();
+    formulation_->writeBounds(contacts_, Eigen::VectorXd::Constant(nj_, -1e3),
+                              Eigen::VectorXd::Constant(nj_, 1e3));
+  }
+
+  /// Solves with integral term u_c and torque limits [lo, hi]; the generalised forces the torque
+  /// law then applies, M α̇ − D ρ + h + u_c (nv: base rows first).
+  Eigen::VectorXd solve(const Eigen::VectorXd& u_c,
+                        const Eigen::VectorXd& lo,
+                        const Eigen::VectorXd& hi) {
+    formulation_->writeDynamics(*data_, contacts_, u_c, lo, hi);
+    formulation_->resetWarmStart();
+    const QpResult& r = formulation_->solve();
+    EXPECT_TRUE(r.solved()) << toString(r.status);
+    return data_->M * formulation_->acceleration() - formulation_->contactGeneralizedForce() +
+           data_->h + u_c;
+  }
+
+  Model model_;
+  ContactSet contacts_;
+  int nj_;
+  std::unique_ptr<Data> data_;
+  TaskReferences references_;
+  Eigen::VectorXd q_, v_;
+  std::unique_ptr<AccelerationTarget> task_;
+  std::unique_ptr<QpFormulation> formulation_;
+};
+
+TEST_F(QpFormulationTest, BaseGeneralisedForcesVanishWithANonZeroIntegralTerm) {
+  SeededRng rng(29);
+  const Eigen::VectorXd wide = Eigen::VectorXd::Constant(nj_, 1e4);
+  for (int k = 0; k < 5; ++k) {
+    // u_c on every coordinate, base rows included (its base part is what eq. 26 must absorb).
+    const Eigen::VectorXd u_c = rng.uniformVector(model_.nv(), -20.0, 20.0);
+    const Eigen::VectorXd tau = solve(u_c, -wide, wide);
+    const double scale = data_->h.head<6>().cwiseAbs().maxCoeff();
+    EXPECT_LT(tau.head<6>().cwiseAbs().maxCoeff(), 1e-8 * scale) << "trial " << k;
+    // The check is sensitive: the same solution without u_c leaves the base with −u_c,b.
+    EXPECT_GT((tau - u_c).head<6>().cwiseAbs().maxCoeff(), 1.0);
+  }
+}
+
+TEST_F(QpFormulationTest, TorqueRowsIncludeTheIntegralTerm) {
+  const Eigen::VectorXd wide = Eigen::VectorXd::Constant(nj_, 1e4);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model_.nv());
+  // Unconstrained joint torques, then a limit on the most loaded joint, 10 N·m inside them.
+  const Eigen::VectorXd free_tau = solve(zero, -wide, wide).tail(nj_);
+  Eigen::Index k = 0;
+  free_tau.cwiseAbs().maxCoeff(&k);
+  Eigen::VectorXd lo = -wide, hi = wide;
+  const double limit = free_tau[k] - (free_tau[k] > 0 ? 10.0 : -10.0);
+  (free_tau[k] > 0 ? hi : lo)[k] = limit;
+  for (const double u : {0.0, 7.0, -7.0, 25.0}) {
+    // The integral term's share of joint k changes; the torque sent (u_r + u_c) must not.
+    Eigen::VectorXd u_c = zero;
+    u_c[6 + k] = u;
+    const Eigen::VectorXd tau = solve(u_c, lo, hi).tail(nj_);
+    EXPECT_NEAR(tau[k], limit, 1e-6) << "u_c = " << u;
+    EXPECT_TRUE(((tau.array() >= lo.array() - 1e-6) && (tau.array() <= hi.array() + 1e-6)).all())
+        << "u_c = " << u;
+  }
+}
+
+}  // namespace
+}  // namespace mcid::test
