@@ -25,6 +25,6 @@ install(TARGETS mcid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_sources(mcid PRIVATE cli/run_output.cpp)
 # mcid reproduce / mcid campaign: runs expanded into `mcid run` command lines for GNU parallel.
 target_sources(mcid PRIVATE cli/cmd_campaign.cpp cli/cmd_reproduce.cpp cli/campaign/run_plan.cpp
-  cli/campaign/parallel_runner.cpp cli/campaign/campaign_report.cpp)
+  cli/campaign/parallel_runner.cpp cli/campaign/campaign_report.cpp cli/campaign/reproduce_table.cpp)
 install(PROGRAMS plots/plot_campaign.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mcid/plots)
 install(PROGRAMS plots/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mcid/plots)

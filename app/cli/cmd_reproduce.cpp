@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "campaign/parallel_runner.hpp"
+#include "campaign/reproduce_table.hpp"
 #include "campaign/run_plan.hpp"
 #include "commands.hpp"
 #include <nlohmann/json.hpp>
@@ -21,6 +22,7 @@ namespace mcid::cli {
 
 const char* const kReproduceUsage =
     "usage: mcid reproduce [--out DIR] [--jobs N] [--quick] [--table FILE] [--readme FILE]\n"
+    "       mcid reproduce --check-readme FILE [--table FILE]\n"
     "\n"
     "Runs every row of the paper's outcome table (config/reproduce/outcome_table.yaml): the walks\n"
     "on the flat floor, in the scaffold and over the uneven floor through the entrance, the\n"
@@ -35,6 +37,8 @@ const char* const kReproduceUsage =
     "  --quick        only the fast rows (the flat-floor ones: a few minutes)\n"
     "  --table FILE   another outcome table\n"
     "  --readme FILE  replace the table between the `mcid reproduce` markers of FILE (README.md)\n"
+    "  --check-readme FILE  run nothing: exit 1 unless the table between FILE's markers is in the\n"
+    "                 format this generator writes for the outcome table (rows, cells, the paper)\n"
     "exit status: 0 every row agrees with the paper, 1 a row differs or could not run, 2 bad "
     "input\n";
 
@@ -47,14 +51,6 @@ std::string shown(const std::string& path) {
   return path.rfind(root, 0) == 0 ? path.substr(root.size()) : path;
 }
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
-}
-
 json readJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) return nullptr;
@@ -65,20 +61,6 @@ json readJson(const std::string& path) {
   }
 }
 
-/// The first of `names` the summary's metrics carry.
-json metric(const json& summary, std::initializer_list<const char*> names) {
-  if (summary.is_null() || !summary.contains("metrics")) return nullptr;
-  for (const char* n : names)
-    if (summary["metrics"].contains(n)) return summary["metrics"][n];
-  return nullptr;
-}
-
-std::string cell(const json& v, int decimals, const std::string& unit = "") {
-  if (v.is_null()) return "–";
-  if (v.is_number()) return fixed(v.get<double>(), decimals) + unit;
-  return v.dump();
-}
-
 std::string selfExecutable() {
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -86,26 +68,9 @@ std::string selfExecutable() {
   return p.string();
 }
 
-/// Replaces the lines between the markers of `readme` with `table`.
-void updateReadme(const std::string& readme, const std::string& table) {
-  const std::string begin = "<!-- mcid reproduce: begin -->", end = "<!-- mcid reproduce: end -->";
-  std::ifstream in(readme);
-  if (!in) throw InputError("--readme " + readme + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  const auto b = s.find(begin), e = s.find(end);
-  if (b == std::string::npos || e == std::string::npos || e < b)
-    throw InputError("--readme " + readme + ": no '" + begin + "' ... '" + end + "' block");
-  const std::string updated = s.substr(0, b + begin.size()) + "\n" + table + s.substr(e);
-  std::ofstream out(readme);
-  out << updated;
-  if (!out) throw InputError("--readme " + readme + ": cannot write");
-}
-
 struct ReproduceLine {
   std::vector<std::string> positionals;
-  std::optional<std::string> out, table, readme;
+  std::optional<std::string> out, table, readme, check_readme;
   std::optional<long> jobs;
   bool quick = false;
 };
@@ -115,6 +80,18 @@ int reproduce(const ReproduceLine& line) {
     throw UsageError("unexpected argument '" + line.positionals.front() + "'");
   const config::OutcomeTable table =
       config::loadOutcomeTable(line.table.value_or(config::defaultOutcomeTablePath()));
+  if (const auto& readme = line.check_readme) {
+    // Runs nothing: is the README's generated block what this generator writes?
+    const std::string problem = checkReproduceBlock(table, readmeBlock(*readme));
+    if (problem.empty()) {
+      std::cout << *readme << ": the `mcid reproduce` table is in the generator's format\n";
+      return 0;
+    }
+    std::cout << *readme
+              << ": the `mcid reproduce` table differs from the generator's format: " << problem
+              << "\n(regenerate it: mcid reproduce --readme " << *readme << ")\n";
+    return 1;
+  }
   const bool quick = line.quick;
   const std::string out_dir =
       std::filesystem::absolute(line.out.value_or("runs/reproduce")).lexically_normal().string();
@@ -169,8 +146,7 @@ int reproduce(const ReproduceLine& line) {
   // Results: the paper's outcome beside mcid's, the figures copied under the paper's numbers.
   json results = {{"table", shown(table.file)}, {"quick", quick}, {"rows", json::array()}};
   std::ostringstream md;
-  md << "| section | case | paper | mcid | agrees | final CoM error | ratio error | fall time | "
-        "unexpected contacts |\n|---|---|---|---|---|---:|---:|---:|---:|\n";
+  md << reproduceTableHead(table, rows.size(), quick);
   int disagreements = 0;
   for (const auto& row : rows) {
     const config::OutcomeRow& r = *row.spec;
@@ -180,34 +156,18 @@ int reproduce(const ReproduceLine& line) {
                   {"scenario", shown(r.scenario)},
                   {"sets", r.sets},
                   {"paper", {{"success", r.paper_success}, {"outcome", r.paper_outcome}}}};
-    std::string mcid_outcome;
-    json agrees = nullptr, summary = nullptr;
+    RowOutcome outcome;
+    json summary = nullptr;
     if (!row.runnable) {
-      mcid_outcome = "not run: " + shown(r.scenario) + " does not exist yet" +
+      outcome.status = "missing_scenario";
+      outcome.text = "not run: " + shown(r.scenario) + " does not exist yet" +
                      (r.pending.empty() ? "" : " (" + r.pending + ")");
-      entry["mcid"] = {{"status", "missing_scenario"}, {"outcome", mcid_outcome}};
+      entry["mcid"] = {{"status", outcome.status}, {"outcome", outcome.text}};
     } else {
       summary = readJson(row.run.out_dir + "/summary.json");
-      std::string status;
-      if (summary.is_null()) {
-        status = "error";
-        mcid_outcome = "no summary (see " + shown(row.run.out_dir) + "/run.log)";
-      } else if (summary.value("fell", false)) {
-        status = "fell";
-        mcid_outcome = "fell at " + cell(summary["fall_time"], 2, " s");
-        if (summary.contains("fall_reason"))
-          mcid_outcome += ": " + summary["fall_reason"].get<std::string>();
-      } else if (!summary.value("success", false)) {
-        status = "missed_criteria";
-        mcid_outcome =
-            "finished, missed its criteria: " + summary.value("criteria_failure", std::string());
-      } else {
-        status = "success";
-        mcid_outcome = "success";
-      }
-      if (!summary.is_null()) agrees = summary.value("success", false) == r.paper_success;
-      entry["mcid"] = {{"status", status},
-                       {"outcome", mcid_outcome},
+      outcome = outcomeOfRun(summary, shown(row.run.out_dir));
+      entry["mcid"] = {{"status", outcome.status},
+                       {"outcome", outcome.text},
                        {"summary", summary},
                        {"command", "mcid run " + shown(r.scenario) + [&] {
                           std::string s;
@@ -215,14 +175,11 @@ int reproduce(const ReproduceLine& line) {
                           return s;
                         }()}};
     }
-    const json com = metric(summary, {"final_com_error_xy", "final_com_error"});
-    const json ratio = metric(summary, {"ratio_error_steady_max", "ratio_error_max"});
-    const json contacts = metric(summary, {"unexpected_contacts", "unexpected_contact_count"});
-    const json fall = summary.is_null() ? json(nullptr) : summary.value("fall_time", json(nullptr));
-    entry["metrics"] = {{"final_com_error", com},
-                        {"ratio_error", ratio},
-                        {"fall_time", fall},
-                        {"unexpected_contacts", contacts}};
+    entry["metrics"] = {{"final_com_error", outcome.final_com_error},
+                        {"ratio_error", outcome.ratio_error},
+                        {"fall_time", outcome.fall_time},
+                        {"unexpected_contacts", outcome.unexpected_contacts}};
+    const json agrees = agreesWithPaper(r, outcome);
     entry["agrees"] = agrees;
     if (agrees != true) ++disagreements;
     json figure_list = json::array();
@@ -238,14 +195,7 @@ int reproduce(const ReproduceLine& line) {
     }
     entry["figures"] = figure_list;
     results["rows"].push_back(entry);
-    md << "| " << r.section << " | " << r.description << " | "
-       << (r.paper_success ? "success" : "failure") << ": " << r.paper_outcome << " | "
-       << mcid_outcome << " | "
-       << (agrees.is_null()     ? "–"
-           : agrees.get<bool>() ? "yes"
-                                : "**no**")
-       << " | " << cell(com, 3, " m") << " | " << cell(ratio, 3) << " | "
-       << (fall.is_null() ? "–" : cell(fall, 2, " s")) << " | " << cell(contacts, 0) << " |\n";
+    md << reproduceTableRow(r, outcome);
   }
   for (const auto& f : table.cfr_figures) {
     if (quick && !f.quick) continue;
@@ -261,13 +211,11 @@ int reproduce(const ReproduceLine& line) {
     std::ofstream out(out_dir + "/results.json");
     out << results.dump(2) << "\n";
     std::ofstream text(out_dir + "/results.md");
-    text << "# mcid reproduce" << (quick ? " --quick" : "") << "\n\nThe paper's outcome table ("
-         << shown(table.file) << "), measured with the robot configuration's realistic sensing, "
-         << "actuation latency and model error. Figures: `figures/figNN_<row>.png`.\n\n"
-         << table_md;
+    text << "# mcid reproduce" << (quick ? " --quick" : "") << "\n\n"
+         << table_md << "\nFigures: `figures/figNN_<row>.png`.\n";
     if (!out || !text) throw InputError(out_dir + ": cannot write the results");
   }
-  if (const auto& readme = line.readme) updateReadme(*readme, table_md);
+  if (const auto& readme = line.readme) writeReadmeBlock(*readme, table_md);
   std::cout << table_md << "  " << out_dir << "/results.md, " << out_dir << "/results.json, "
             << figures << "/\n";
   return disagreements == 0 ? 0 : 1;
@@ -283,6 +231,7 @@ Job declareReproduce(CLI::App& app) {
   addFlag(app, "quick", line->quick);
   addText(app, "table", line->table);
   addText(app, "readme", line->readme);
+  addText(app, "check-readme", line->check_readme);
   return [line] { return reproduce(*line); };
 }
 

@@ -2,6 +2,9 @@
 # it (docs/campaigns.md). `paper` is what the paper reports; mcid's outcome is measured. Paths are
 # relative to this file; a scenario that does not exist yet is reported as such, never skipped.
 # The ablations use the scenario's own criteria (they are the same walks).
+# On every row: the QP's wall-clock budget off, so that a row's outcome depends on its seed, not on
+# the machine's load (docs/bullet_sim.md, "Determinism and the QP's time budget").
+sets: [controller.params.qp.time_limit_fraction=0]
 rows:
   # --- 5.1: the 11-step biped walk in three worlds ------------------------------------------
   - id: flat

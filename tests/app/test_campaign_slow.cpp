@@ -210,6 +210,13 @@ TEST(ReproduceSlow, QuickRunsTheFastRowsOfThePaperTable) {
   EXPECT_TRUE(fs::exists(out + "/figures/fig07_flat.png"));
   EXPECT_NE(readFile(out + "/results.md").find("| 5.1 a | 11-step walk, flat floor |"),
             std::string::npos);
+  // The README block written from these runs (merged, not rerun) passes the README check.
+  const std::string readme = writeTempFile(
+      "README.md", "x\n<!-- mcid reproduce: begin -->\n<!-- mcid reproduce: end -->\ny\n");
+  const CliResult written = runMcid("reproduce --quick --out " + out + " --readme " + readme);
+  EXPECT_NE(written.out.find("0 jobs to run"), std::string::npos) << written.out;
+  const CliResult check = runMcid("reproduce --check-readme " + readme);
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
 }
 
 }  // namespace

@@ -11,9 +11,19 @@ namespace mcid::config {
 
 OutcomeTable loadOutcomeTable(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
-  root.allowOnly({"rows", "cfr_figures"});
+  root.allowOnly({"sets", "rows", "cfr_figures"});
   OutcomeTable t;
   t.file = std::filesystem::absolute(path).lexically_normal().string();
+  // `--set` assignments on every row, ahead of the row's own.
+  auto readSets = [](const YamlNode& sets, std::vector<std::string>& into) {
+    if (!sets.isSequence()) sets.fail("expected a list of key.path=value");
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      const std::string s = sets.at(k).asString();
+      if (s.find('=') == std::string::npos) sets.at(k).fail("expected key.path=value");
+      into.push_back(s);
+    }
+  };
+  if (root.has("sets")) readSets(root["sets"], t.sets);
   const YamlNode rows = root["rows"];
   if (!rows.isSequence() || rows.size() == 0) rows.fail("expected a list of rows");
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -31,15 +41,8 @@ OutcomeTable loadOutcomeTable(const std::string& path) {
     r.description = n["description"].asString();
     r.scenario = resolveRelativeTo(n["scenario"].asString(), path);
     r.pending = n.getString("pending", "");
-    if (n.has("sets")) {
-      const YamlNode sets = n["sets"];
-      if (!sets.isSequence()) sets.fail("expected a list of key.path=value");
-      for (std::size_t k = 0; k < sets.size(); ++k) {
-        const std::string s = sets.at(k).asString();
-        if (s.find('=') == std::string::npos) sets.at(k).fail("expected key.path=value");
-        r.sets.push_back(s);
-      }
-    }
+    r.sets = t.sets;
+    if (n.has("sets")) readSets(n["sets"], r.sets);
     const int seed = n.getInt("seed", 1);
     if (seed < 0) n["seed"].fail("expected an integer >= 0");
     r.seed = static_cast<std::uint64_t>(seed);

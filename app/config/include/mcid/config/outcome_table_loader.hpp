@@ -15,7 +15,8 @@ struct OutcomeRow {
   std::string description;  ///< what is run
   std::string scenario;     ///< absolute; the file may not exist yet (`pending` says who makes it)
   std::string pending;      ///< shown when the scenario file does not exist
-  std::vector<std::string> sets;  ///< --set assignments on the scenario
+  std::vector<std::string>
+      sets;  ///< --set assignments on the scenario: the table's, then the row's
   std::uint64_t seed = 1;
   bool paper_success = true;
   std::string paper_outcome;
@@ -33,6 +34,7 @@ struct CfrFigure {
 
 struct OutcomeTable {
   std::string file;
+  std::vector<std::string> sets;  ///< --set assignments on every row (already in each row's sets)
   std::vector<OutcomeRow> rows;
   std::vector<CfrFigure> cfr_figures;
 };
