@@ -66,6 +66,34 @@ force_sensors:
   - {name: left_wrist_ft, frame: lhsensor, surface: left_palm}
   - {name: right_wrist_ft, frame: rhsensor, surface: right_palm}
 
+# What JVRC-1's sensors report, as the Bullet plant synthesises them. Every scenario uses these
+# unless it says `sensors: ideal`. JVRC-1 is a virtual robot (no datasheets of its own): it gets
+# the sensor classes TALOS's figures come from, each checked against JVRC-1's loads. Sources and
+# derivations: docs/bullet_sim.md, "Sensors"; the JVRC-1 check: docs/your_robot.md.
+sensors:
+  ft_weight_compensation: true
+  noise_scale: 1.0
+  encoders:
+    resolution: 1.1984e-5         # rad: a 19-bit absolute encoder on the joint output, 2π / 2^19
+    position_std: 0.0
+    velocity_from: encoders       # backward differences of the counts through a first-order
+    velocity_cutoff_hz: 100.0     # low-pass, as a joint driver does (1.6 ms of lag)
+    velocity_std: 0.0
+  force_torque:                   # per axis; biases drawn once per run in [-b, b]
+    force_std: 1.2                # N    ankles: ATI Mini58 SI-2800-120 class (±2800 N F_xy, ±6800 N F_z,
+    torque_std: 0.032             # N·m  ±120 N·m: 62.4 kg on one foot is 612 N, 9 % of F_z's range)
+    force_bias: 4.0               # N    0.1 % of full scale (zero drift after taring)
+    torque_bias: 0.12             # N·m
+    sensors:                      # wrists: Mini45 SI-580-20 class (±580 N, ±20 N·m)
+      left_wrist_ft: {force_std: 0.25, torque_std: 0.0053, force_bias: 0.6, torque_bias: 0.02}
+      right_wrist_ft: {force_std: 0.25, torque_std: 0.0053, force_bias: 0.6, torque_bias: 0.02}
+  imu:                            # waist IMU (gsensor) sampled at 1 kHz: 3DM-GX5-25 / x-IMU3 class
+    gyro_std: 1.95e-3             # rad/s: 0.005 °/s/√Hz over 500 Hz
+    gyro_bias: 7.0e-4             # rad/s: ±0.04 °/s
+    accelerometer_std: 0.042      # m/s²: 190 µg/√Hz over 500 Hz
+    accelerometer_bias: 0.049     # m/s²: ±5 mg
+    orientation_std: 0.0          # the whole-body controller estimates tilt from gyro and accelerometer
+
 # How the Bullet plant simulates JVRC-1 (read by mcid::config::loadPlantConfig; docs/bullet_sim.md).
 plant:
   joint_friction:
@@ -82,3 +110,7 @@ plant:
     right_palm: {stiffness: 1.0e5, damping: 2.0e3}
   link_friction: 1.0
   solver_iterations: 10
+  # As TALOS's (docs/bullet_sim.md): a command computed in tick k acts from tick k + 1, and the
+  # plant's links differ from the URDF the controller uses (seeded per run, ±).
+  actuation_latency_ticks: 1
+  model_error: {mass: 0.05, com: 0.05, inertia: 0.10}

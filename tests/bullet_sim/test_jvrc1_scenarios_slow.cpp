@@ -1,7 +1,10 @@
 // JVRC-1's closed-loop scenarios with the whole-body controller (label slow), held to what
 // TALOS's promise: standing 20 s, pushes at the waist, the weight shift, the 11-step walk, the
 // quadruple-support stance. Presets: Table 2 with K = λ diag(M) and the changes listed in
-// docs/your_robot.md.
+// docs/your_robot.md. The README's JVRC-1 column is measured on the ideal plant (kIdealPlant), as
+// TALOS's; JVRC-1's robot configuration now carries realistic sensing, 1 tick of latency and
+// model error as TALOS's does, and the last tests hold what that gives (docs/your_robot.md,
+// "Realistic sensing on JVRC-1").
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,7 +16,8 @@ namespace mcid::test {
 namespace {
 
 TEST(Jvrc1ScenariosSlow, StandsTenSeconds) {
-  const ScenarioRun run = runScenario("jvrc1/stand.yaml", "jvrc1_stand10", "--duration 10");
+  const ScenarioRun run =
+      runScenario("jvrc1/stand.yaml", "jvrc1_stand10", "--duration 10 " + kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NEAR(run.summary["sim_time"].get<double>(), 10.0, 1e-6);
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
@@ -25,15 +29,16 @@ TEST(Jvrc1ScenariosSlow, StandsTenSeconds) {
 TEST(Jvrc1ScenariosSlow, SurvivesTwoHundredNewtonPushesAtTheWaist) {
   // 0.1 s at t = 2 s, in the four directions (README: 200 N), 3 s to recover.
   for (const std::string force : {"0,200,0", "0,-200,0", "200,0,0", "-200,0,0"}) {
-    const ScenarioRun run = runScenario("jvrc1/stand.yaml", "jvrc1_push_" + force,
-                                        "--duration 5 --push base_link,2,0.1," + force);
+    const ScenarioRun run =
+        runScenario("jvrc1/stand.yaml", "jvrc1_push_" + force,
+                    "--duration 5 --push base_link,2,0.1," + force + " " + kIdealPlant);
     EXPECT_EQ(run.exit_code, 0) << force << ": " << run.output;
     EXPECT_EQ(run.summary["fell"], false) << force;
   }
 }
 
 TEST(Jvrc1ScenariosSlow, ShiftsTheWeightByTheRatios) {
-  const ScenarioRun run = runScenario("jvrc1/weight_shift.yaml", "jvrc1_weight_shift");
+  const ScenarioRun run = runScenario("jvrc1/weight_shift.yaml", "jvrc1_weight_shift", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_LE(run.metric("ratio_error_steady_max"), 0.042);  // README: 0.037 (criterion 0.05)
   RecordProperty("ratio_error_steady_max",
@@ -41,7 +46,7 @@ TEST(Jvrc1ScenariosSlow, ShiftsTheWeightByTheRatios) {
 }
 
 TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsToThePlannedCoM) {
-  const ScenarioRun run = runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk");
+  const ScenarioRun run = runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_LE(run.metric("final_com_error_xy"), 0.03);  // README: 2.4 cm (criterion 5 cm)
@@ -51,7 +56,8 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsToThePlannedCoM) {
 }
 
 TEST(Jvrc1ScenariosSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {
-  const ScenarioRun run = runScenario("jvrc1/stand_multi_contact.yaml", "jvrc1_stand_mc");
+  const ScenarioRun run =
+      runScenario("jvrc1/stand_multi_contact.yaml", "jvrc1_stand_mc", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
   EXPECT_LE(run.metric("max_base_drift"), 0.006);       // README: 4.2 mm
@@ -71,6 +77,35 @@ TEST(Jvrc1ScenariosSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) 
     EXPECT_NEAR(sum / n, 0.1, 0.03) << palm;
     RecordProperty(palm + "_ratio", ::testing::PrintToString(sum / n));
   }
+}
+
+// Realistic sensing (the robot configuration's `sensors:`), 1 tick of latency and model error
+// drawn for seed 1; the QP's wall-clock budget off so that the machine's load does not enter.
+const std::string kRealisticSeedOne = "--set controller.params.qp.time_limit_fraction=0";
+
+TEST(Jvrc1ScenariosSlow, WithRealisticSensingStandsAndHoldsTheQuadrupleStance) {
+  const ScenarioRun stand =
+      runScenario("jvrc1/stand.yaml", "jvrc1_stand_real", "--duration 10 " + kRealisticSeedOne);
+  ASSERT_EQ(stand.exit_code, 0) << stand.output;
+  EXPECT_LE(stand.metric("max_base_drift"), 0.015);  // docs/your_robot.md: 1.2 cm (ideal 2.3 mm)
+  EXPECT_LT(stand.metric("max_tilt_deg"), 1.0);      // 0.6°
+  const ScenarioRun stance =
+      runScenario("jvrc1/stand_multi_contact.yaml", "jvrc1_stand_mc_real", kRealisticSeedOne);
+  ASSERT_EQ(stance.exit_code, 0) << stance.output;
+  EXPECT_LE(stance.metric("max_base_drift"), 0.008);       // 6.7 mm (ideal 4.2 mm)
+  EXPECT_LE(stance.metric("final_com_error_xy"), 0.0045);  // 3.8 mm (ideal 3.0 mm)
+}
+
+// OPEN: with realistic sensing, latency and model error the JVRC-1 walk falls (seed 1: at 9.25 s,
+// tilted 25°). It finishes with the sensing ideal (final CoM 3.0 cm) or with the model error 0
+// (3.1 cm); latency 0 alone does not save it (falls at 8.9 s). docs/your_robot.md, "Realistic
+// sensing on JVRC-1", has the measurements; enable this test when the walk absorbs both.
+TEST(Jvrc1ScenariosSlow, DISABLED_WalksTheElevenStepsWithRealisticSensing) {
+  const ScenarioRun run =
+      runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real", kRealisticSeedOne);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.05);  // the scenario's criterion
 }
 
 }  // namespace

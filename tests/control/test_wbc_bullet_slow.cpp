@@ -67,8 +67,10 @@ TEST(WbcBulletSlow, ShiftsTheWeightByTheRatios) {
 
 TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   // Ideal plant: the README's figures are measured so; with realistic sensing, latency and model
-  // error (seed 1) the walk finishes 1.7 cm from the planned CoM and the torques step by up to
-  // 21 N·m at the contact transitions. The QP's wall-clock budget off: under a loaded ctest (load
+  // error (seed 1) the walk finishes 3.1 cm from the planned CoM; its torque steps of up to
+  // 22 N·m come at the soles' toe slap 0.17-0.19 s after each registration, not at the
+  // transitions (docs/bullet_sim.md, app/plots/landing_torque_steps.py; on this ideal plant they
+  // reach 57 N·m). The QP's wall-clock budget off: under a loaded ctest (load
   // 14 on 2 cores) 6 solves met it, their safe commands stepped the torques by up to 24 N·m and
   // the walk ended 1.5 cm off even with the ideal plant; the budget is tested by
   // QpBudgetClosedLoop.
