@@ -25,6 +25,16 @@ double threadCpuUs() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
+
+// Every solve runs to its end: the preset's per-solve budget (issue 10.3) is a run-time guard,
+// proven by test_qp_budget_closed_loop. Left on, one tick that a loaded machine (or a sanitizer
+// build) slows past it would become a safe-command tick, and change what is timed or tested.
+ControllerParams unbudgeted(const ControllerParams& params) {
+  ControllerParams p = params;
+  p.qp_time_limit_fraction = 0.0;
+  p.qp.settings.time_limit_us = 0.0;
+  return p;
+}
 }  // namespace
 
 double TickBenchSetup::tick() {
@@ -88,7 +98,7 @@ TickBenchSetup makeTickBenchSetup(const Model& model,
   TickBenchSetup s;
   s.contacts = contact_count;
   s.controller = std::make_unique<WholeBodyController>(model, robot, std::move(plan),
-                                                       std::move(centroidal), params);
+                                                       std::move(centroidal), unbudgeted(params));
   s.plant = std::make_unique<RigidContactPlant>(model, robot, q0, surfaces);
   s.measurements =
       RobotMeasurements(model.jointCount(), static_cast<int>(robot.force_sensors.size()));
@@ -105,14 +115,8 @@ TickBenchRow runTickBenchmark(const Model& model,
                               int ticks,
                               const FourContactStance* stance) {
   MCID_THROW_UNLESS(ticks > 0, InputError, "tick benchmark: ticks must be > 0, got ", ticks);
-  // The benchmark times every solve to its end: the preset's per-solve budget (issue 10.3) is a
-  // run-time guard whose closed-loop behaviour test_qp_budget_closed_loop proves. Left on, one
-  // slow tick on a loaded machine would turn into a safe-command tick and change what is timed.
-  ControllerParams unbudgeted = params;
-  unbudgeted.qp_time_limit_fraction = 0.0;
-  unbudgeted.qp.settings.time_limit_us = 0.0;
   TickBenchSetup s =
-      makeTickBenchSetup(model, robot, unbudgeted, contact_count, ticks * 1e-3 + 2.0, stance);
+      makeTickBenchSetup(model, robot, params, contact_count, ticks * 1e-3 + 2.0, stance);
   for (int i = 0; i < 200; ++i) s.tick();  // warm-up: caches, warm start
   std::vector<double> total, cpu, est, model_us, tasks, qp, torque, floor_us, solve_us;
   for (auto* v : {&total, &cpu, &est, &model_us, &tasks, &qp, &torque, &floor_us, &solve_us})

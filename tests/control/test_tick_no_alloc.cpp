@@ -1,11 +1,10 @@
 // The tick allocates nothing over its whole operating range (issue 10.6): the full 11-step walk
 // in Bullet (contact switches, swings, ramps, plan-clock holds and catch-ups) with the closed
 // loop's log buffer, four contacts (section 5.2's stance), and the safe-command paths (every
-// measurement fault, a QP that fails). Allocations are counted by interposing malloc and
-// operator new (alloc_counter.hpp), on the controller's update alone and on the whole closed-loop
-// tick (measurement, controller, plant steps, log row).
+// measurement fault, a QP that fails, a QP budget that runs out). Allocations are counted by
+// interposing malloc and operator new (alloc_counter.hpp), on the controller's update alone and on
+// the whole closed-loop tick (measurement, controller, plant steps, log row).
 #include <algorithm>
-#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -56,7 +55,13 @@ TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
   plant.reset(initialConfiguration(model, s.robot, s.initial_state));
   ContactPlan plan = config::loadContactPlan(s.controller.plan_file);
   CentroidalReference centroidal = optimizeComTrajectory(plan);
-  WholeBodyController wbc(model, s.robot, std::move(plan), std::move(centroidal), s.controller.wbc);
+  // As mcid run builds a simulated run (wall_clock_qp_budget: false): every QP runs to its end,
+  // so the walk is the same on a loaded machine and under the sanitizers' slow build. The budget's
+  // own path allocates nothing either: TheSafeCommandPaths runs it.
+  ControllerParams params = s.controller.wbc;
+  params.qp.settings.time_limit_us = 0.0;
+  params.qp_time_limit_fraction = 0.0;
+  WholeBodyController wbc(model, s.robot, std::move(plan), std::move(centroidal), params);
   CountingController counting(wbc);
   ClosedLoopOptions o;
   o.duration = s.duration;
@@ -69,7 +74,7 @@ TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
   }
   counting.armed = true;
   std::size_t loop_allocations = 0;
-  long ticks = 0, held = 0, caught_up = 0, swinging = 0, switches = 0, not_ok = 0, over_budget = 0;
+  long ticks = 0, held = 0, caught_up = 0, swinging = 0, switches = 0, not_ok = 0;
   const auto& names = loop.registry().names();
   auto column = [&](const std::string& n) {
     return static_cast<int>(std::find(names.begin(), names.end(), n) - names.begin());
@@ -92,11 +97,7 @@ TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
     switches += (row[left] != last_left) + (row[right] != last_right);
     last_left = row[left];
     last_right = row[right];
-    // The preset's QP budget (half the control period, wall clock) may run out when this
-    // shared machine preempts the tick: that path is the safe command, and it is counted apart.
-    const SafetyReason why = loop.lastStatus().safety;
-    over_budget += why == SafetyReason::kQpTimeLimit;  // reported, not asserted: a timing
-    not_ok += why != SafetyReason::kNone && why != SafetyReason::kQpTimeLimit;
+    not_ok += !loop.lastStatus().ok();
   }
   EXPECT_EQ(counting.allocations, 0u) << "in the controller's update";
   EXPECT_EQ(loop_allocations, 0u) << "in the closed-loop tick (plant, log)";
@@ -108,7 +109,6 @@ TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
   EXPECT_GT(held, 50);
   EXPECT_GT(caught_up, 50);
   EXPECT_EQ(not_ok, 0);
-  std::printf("QP budget ran out on %ld of %ld ticks\n", over_budget, ticks);
 }
 
 TEST(TickNoAlloc, FourContacts) {
@@ -123,7 +123,8 @@ TEST(TickNoAlloc, FourContacts) {
     AllocationCounter count;
     const TickStatus st = s.controller->update(s.measurements, s.output);
     allocations += count.allocations();
-    ASSERT_TRUE(st.ok() || st.safety == SafetyReason::kQpTimeLimit) << i;  // see above
+    ASSERT_TRUE(st.ok()) << i << ": " << safetyReasonName(st.safety) << ", "
+                         << measurementFaultName(st.fault) << " " << st.fault_index;
     s.plant->step(s.output.joint_torques, 1e-3);
   }
   EXPECT_EQ(s.controller->qpVariables(), 100);
@@ -206,6 +207,27 @@ TEST(TickNoAlloc, TheSafeCommandPaths) {
     allocations += count.allocations();
     EXPECT_EQ(st.safety, SafetyReason::kQpFailed);
     plant2.step(out.joint_torques, 1e-3);
+  }
+  // A budget that runs out (1 ns, checked before each active-set change past the first: the
+  // infeasible QP above needs several): the time-limit path, whatever the machine's speed.
+  ControllerParams budgeted = infeasible;
+  budgeted.qp.settings.time_limit_us = 1e-3;
+  auto over_budget = setup.controller(budgeted);
+  RigidContactPlant plant3(setup.model, setup.robot, setup.q0, {"left_sole", "right_sole"});
+  plant3.measure(m);
+  over_budget->start(m);
+  for (int i = 0; i < 20; ++i) {
+    plant3.measure(m);
+    over_budget->update(m, out);
+    plant3.step(out.joint_torques, 1e-3);
+  }
+  for (int i = 0; i < 200; ++i) {
+    plant3.measure(m);
+    AllocationCounter count;
+    const TickStatus st = over_budget->update(m, out);
+    allocations += count.allocations();
+    EXPECT_EQ(st.safety, SafetyReason::kQpTimeLimit);
+    plant3.step(out.joint_torques, 1e-3);
   }
   EXPECT_EQ(allocations, 0u);
 }

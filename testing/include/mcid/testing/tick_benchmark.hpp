@@ -41,7 +41,8 @@ struct FourContactStance {
 
 /// The robot holding `contact_count` (2: soles, 4: soles and palms) surfaces where they are, for
 /// `duration` s of plan: 2, at its default posture; 4, at `stance`, or without one at section
-/// 5.2's stance sized for TALOS (palms on 45° plates 0.45 m ahead, 1.25 m up). Allocates.
+/// 5.2's stance sized for TALOS (palms on 45° plates 0.45 m ahead, 1.25 m up). The QP budget
+/// is off (qp.time_limit_us and its fraction 0): every solve runs to its end. Allocates.
 TickBenchSetup makeTickBenchSetup(const Model& model,
                                   const RobotConfig& robot,
                                   const ControllerParams& params,
