@@ -7,6 +7,7 @@
 #include "cli_runner.hpp"
 #include "eigen_compare.hpp"
 #include "lip_oracles.hpp"
+#include "plan_builders.hpp"
 #include "stance_fixtures.hpp"
 #include <gtest/gtest.h>
 
@@ -90,34 +91,7 @@ INSTANTIATE_TEST_SUITE_P(Plans, ShippedPlanCom, ::testing::Values("bipedal_walk"
 // A plan whose CoM height and virtual height (a hand with σ_x > 0, a foot on a step) vary, so
 // that ω changes over time: checked against eq. 12 directly.
 ContactPlan varyingHeightPlan() {
-  ContactPlan plan;
-  plan.name = "varying";
-  const std::vector<Eigen::Vector2d> sole = {
-      {0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}};
-  plan.contacts = {{"left", sole, 0.7, {}}, {"right", sole, 0.7, {}}, {"hand", sole, 0.7, {}}};
-  auto pc = [](int c, Eigen::Vector3d p, Eigen::Vector3d ratio) {
-    PhaseContact x;
-    x.contact = c;
-    x.p_WS = p;
-    x.ratio = ratio;
-    return x;
-  };
-  const Eigen::Vector3d L(0, 0.1, 0), R(0.05, -0.1, 0.15), H(0.4, 0.3, 0.9);
-  plan.phases = {
-      {1.5, 0.85, {pc(0, L, {0.5, 0.5, 0.5}), pc(1, R, {0.5, 0.5, 0.5})}},
-      {1.0,
-       0.95,
-       {pc(0, L, {0.3, 0.2, 0.3}), pc(1, R, {0.4, 0.5, 0.4}), pc(2, H, {0.3, 0.3, 0.3})}},
-      {0.8,
-       0.90,
-       {pc(0, L, {0.0, 0.0, 0.0}), pc(1, R, {0.7, 0.7, 0.8}), pc(2, H, {0.3, 0.3, 0.2})}},
-      {1.2, 0.90, {pc(1, R, {0.7, 0.7, 0.8}), pc(2, H, {0.3, 0.3, 0.2})}},
-      {1.0,
-       0.88,
-       {pc(0, {0.3, 0.1, 0.05}, {0.5, 0.5, 0.5}), pc(1, R, {0.5, 0.5, 0.5}), pc(2, H, {0, 0, 0})}},
-      {1.5, 0.88, {pc(0, {0.3, 0.1, 0.05}, {0.5, 0.5, 0.5}), pc(1, R, {0.5, 0.5, 0.5})}},
-  };
-  return plan;
+  return handPlan({"varying", {1.5, 1.0, 0.8, 1.2, 1.0, 1.5}, 0.15, {0.3, 0.1, 0.05}});
 }
 
 TEST(ComTrajectory, VaryingHeightsFollowEq12) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "plan_builders.hpp"
 #include <gtest/gtest.h>
 
 #include "mcid/config/plan_loader.hpp"
@@ -25,48 +26,15 @@ ContactPlan shippedPlan(const std::string& name) {
 
 // A short plan with a hand whose virtual height and a CoM height that vary (so the z terms of
 // the gradient matter): feet, then a hand joins with σ_x > 0, a foot lifts, all come back.
-ContactPlan handPlan() {
-  ContactPlan plan;
-  plan.name = "hand";
-  const std::vector<Eigen::Vector2d> sole = {
-      {0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}};
-  plan.contacts = {{"left", sole, 0.7, {}}, {"right", sole, 0.7, {}}, {"hand", sole, 0.7, {}}};
-  auto pc = [](int c, Eigen::Vector3d p, Eigen::Vector3d ratio) {
-    PhaseContact x;
-    x.contact = c;
-    x.p_WS = p;
-    x.ratio = ratio;
-    return x;
-  };
-  const Eigen::Vector3d L(0, 0.1, 0), R(0.05, -0.1, 0.0), H(0.4, 0.3, 0.9);
-  plan.phases = {
-      {0.6, 0.85, {pc(0, L, {0.5, 0.5, 0.5}), pc(1, R, {0.5, 0.5, 0.5})}},
-      {0.5,
-       0.95,
-       {pc(0, L, {0.3, 0.2, 0.3}), pc(1, R, {0.4, 0.5, 0.4}), pc(2, H, {0.3, 0.3, 0.3})}},
-      {0.4,
-       0.90,
-       {pc(0, L, {0.0, 0.0, 0.0}), pc(1, R, {0.7, 0.7, 0.8}), pc(2, H, {0.3, 0.3, 0.2})}},
-      {0.5, 0.90, {pc(1, R, {0.7, 0.7, 0.8}), pc(2, H, {0.3, 0.3, 0.2})}},
-      {0.5,
-       0.88,
-       {pc(0, {0.1, 0.1, 0}, {0.5, 0.5, 0.5}), pc(1, R, {0.5, 0.5, 0.5}), pc(2, H, {0, 0, 0})}},
-      {0.6, 0.88, {pc(0, {0.1, 0.1, 0}, {0.5, 0.5, 0.5}), pc(1, R, {0.5, 0.5, 0.5})}},
-  };
-  return plan;
+ContactPlan shortHandPlan() {
+  return handPlan({"hand", {0.6, 0.5, 0.4, 0.5, 0.5, 0.6}, 0.0, {0.1, 0.1, 0.0}});
 }
 
 // One step of a walk: both soles, shift onto the right one, single support, shift back.
 ContactPlan stepPlan() {
-  ContactPlan plan = handPlan();
+  ContactPlan plan = shortHandPlan();
   plan.contacts.pop_back();
-  auto pc = [](int c, Eigen::Vector3d p, Eigen::Vector3d ratio) {
-    PhaseContact x;
-    x.contact = c;
-    x.p_WS = p;
-    x.ratio = ratio;
-    return x;
-  };
+  const auto pc = phaseContact;
   const Eigen::Vector3d L(0, 0.1, 0), R(0.05, -0.1, 0.0), half(0.5, 0.5, 0.5);
   plan.phases = {{0.6, 0.88, {pc(0, L, half), pc(1, R, half)}},
                  {0.3, 0.88, {pc(0, L, {0, 0, 0}), pc(1, R, {1, 1, 1})}},
@@ -117,7 +85,7 @@ void expectGradientsMatch(const ComTrajectoryProblem& problem, const Eigen::Vect
 }  // namespace
 
 TEST(ComTrajectoryProblem, GradientsMatchFiniteDifferences) {
-  const ContactPlan plan = handPlan();
+  const ContactPlan plan = shortHandPlan();
   for (bool height : {true, false}) {
     ComTrajectorySettings settings;
     settings.optimise_height = height;
@@ -196,7 +164,7 @@ TEST_P(BindingConstraints, CoMRegionIsMet) {
   settings.constrained_algorithm = GetParam();
   settings.com_region_margin = 0.1;  // the unconstrained CoM comes within 8.7 cm of a region edge
   ComTrajectoryReport report;
-  optimizeComTrajectory(handPlan(), settings, &report);
+  optimizeComTrajectory(shortHandPlan(), settings, &report);
   EXPECT_GE(report.constraint_rounds, 1) << report.stop_reason;
   EXPECT_TRUE(report.converged) << report.stop_reason;
   EXPECT_LE(report.max_constraint_violation, settings.constraint_tolerance);
