@@ -1,5 +1,5 @@
 # Section 5.2's multi-contact locomotion, written by
-#   planning/scripts/multi_contact_plan.py --name jvrc1_multi_contact --plate-x 0.40 --plate-z 0.80 --hand-y 0.23 --foot-y 0.096 --com-height 0.80 --sole-size 0.2 0.08 --palm-polygon 0.035 0.0245 -0.035 0.0245 -0.01 -0.0245 0.01 -0.0245
+#   planning/scripts/multi_contact_plan.py --name jvrc1_multi_contact --plate-x 0.40 --plate-z 0.80 --hand-y 0.23 --foot-y 0.096 --com-height 0.80 --sole-size 0.2 0.08 --palm-polygon 0.035 0.0245 -0.035 0.0245 -0.01 -0.0245 0.01 -0.0245 --palm-friction 1.2
 # (slope 45 deg, plate at x = 0.4 m, z = 0.8 m, palms at y = +-0.23 m,
 # soles at y = +-0.096 m, 3 cycles of 0.15 m, hands 0.1 / 0.15 / 0.3). See docs/planning.md.
 name: jvrc1_multi_contact
@@ -16,11 +16,11 @@ contacts:
     swing: {apex_height: 0.05}
   - name: left_palm
     vertices: [[0.035, 0.0245], [-0.035, 0.0245], [-0.01, -0.0245], [0.01, -0.0245]]
-    friction: 0.7
+    friction: 1.2
     swing: {apex_height: 0.05}
   - name: right_palm
     vertices: [[0.01, 0.0245], [-0.01, 0.0245], [-0.035, -0.0245], [0.035, -0.0245]]
-    friction: 0.7
+    friction: 1.2
     swing: {apex_height: 0.05}
 phases:
   - duration: 1.5   # feet only: the hands reach for the plates

@@ -60,6 +60,9 @@ def main():
     a.add_argument("--palm-yaw", type=float, default=0.0,
                    help="degrees the left palm turns about the plate normal (the right one mirrors)")
     a.add_argument("--friction", type=float, default=0.7)
+    a.add_argument("--palm-friction", type=float,
+                   help="the palms' friction coefficient (default --friction): on a plate slanted by "
+                        "more than atan(mu), a vertical palm force is outside the pyramid")
     a.add_argument("--palm-size", type=float, nargs=2, default=[0.10, 0.16])
     a.add_argument("--palm-polygon", type=float, nargs="+",
                    help="the left palm's polygon x1 y1 x2 y2 ... (CCW, palm frame; the right one "
@@ -105,7 +108,7 @@ def main():
     for n in ("left_palm", "right_palm"):
         w(f"  - name: {n}")
         w(f"    vertices: [{', '.join(fmt(v) for v in palm_vertices[n])}]")
-        w(f"    friction: {o.friction:g}")
+        w(f"    friction: {o.friction if o.palm_friction is None else o.palm_friction:g}")
         w("    swing: {apex_height: 0.05}")
     w("phases:")
 

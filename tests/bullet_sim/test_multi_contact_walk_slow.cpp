@@ -26,8 +26,10 @@ namespace {
 constexpr const char* kWalk = "multi_contact_walk_level.yaml";
 
 // Worst |q̇_j| / q̇_max,j over the run (joints with a finite velocity limit).
-double worstSpeedRatio(const RunLog& log) {
-  const RobotConfig robot = config::loadRobotConfig(config::defaultRobotConfigPath());
+double worstSpeedRatio(const RunLog& log, const std::string& robot_file) {
+  const RobotConfig robot = config::loadRobotConfig(
+      robot_file.empty() ? config::defaultRobotConfigPath()
+                         : config::dataRoot() + "/config/robots/" + robot_file);
   const Model model = buildModelFromUrdf(robot.urdf_path);
   double worst = 0.0;
   for (int j = 0; j < model.jointCount(); ++j) {
@@ -39,8 +41,8 @@ double worstSpeedRatio(const RunLog& log) {
   return worst;
 }
 
-// The success criteria of issue 11.1 on one run.
-void expectTheWalkSucceeds(const ScenarioRun& run) {
+// The success criteria of issue 11.1 on one run (of TALOS unless `robot_file` names another).
+void expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file = "") {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_FALSE(run.summary["fell"].get<bool>());
   EXPECT_LE(run.metric("plan_time_left"), 0.05);
@@ -48,7 +50,7 @@ void expectTheWalkSucceeds(const ScenarioRun& run) {
   EXPECT_EQ(run.metric("measurement_rejections"), 0.0);
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
   const RunLog log = run.log();
-  EXPECT_LE(worstSpeedRatio(log), 1.0);
+  EXPECT_LE(worstSpeedRatio(log, robot_file), 1.0);
   // Quadruple-support holds: every tick with all four contacts registered, past the first
   // 0.3 s of the hold (the ratios are interpolated through it; the F/T signal settles): the
   // palm's measured vertical ratio, averaged over each hold, within 0.05 of σ_z.
@@ -139,6 +141,26 @@ TEST(MultiContactWalkSlow, SurvivesWaistPushesMidWalk) {
     SCOPED_TRACE(force);
     expectTheWalkSucceeds(run);
   }
+}
+
+// Issue 11.1 on the paper's 45° plates (OPEN, disabled until it passes): TALOS with its hands
+// turned 90° about the plate normal, the plates at 0.95 m (multi_contact_walk_turned.yaml). It
+// falls at 5.0 s, in the first LH move's quadruple support: arm_*_6 sits at its 8 N·m limit from
+// t = 0 because the force-distribution task's vertical palm force needs 1.8-2.8x the wrist's
+// rating (test_plan_feasibility.cpp), and when the left palm unloads it slips off its plate
+// (arm_left_7 at its range limit). docs/control.md, "Section 5.2 on the 45° plates".
+TEST(MultiContactWalkSlow, DISABLED_WalksOnThe45DegreePlates) {
+  const ScenarioRun run = runScenario("multi_contact_walk_turned.yaml", "multi_contact_turned");
+  expectTheWalkSucceeds(run);
+}
+
+// The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback (OPEN, disabled until it
+// passes): falls at 11.6 s with rubber-padded plates (7.2 s without): the QP plans +44…+54 N of
+// net forward force to lean the CoM onto the hands that the closed chain does not realise
+// (measured ≈ 0), and the fingertip palms turn about the plate normal. docs/control.md.
+TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
+  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact");
+  expectTheWalkSucceeds(run, "jvrc1.yaml");
 }
 
 }  // namespace

@@ -92,6 +92,38 @@ TEST(PlanFeasibility, PaperPlatesOverloadTheWristsWhateverTheInternalForces) {
   EXPECT_GT(a.phases[5].best.worst_ratio, 2.5);
 }
 
+// The 45° plates with TALOS's hands turned 90° about the plate normal (multi_contact_turned.yaml:
+// plates at 0.95 m, 0.45 m ahead, mu 1.2): some internal forces let the wrists carry Table 3's
+// ratios (best 0.41 of a rating with both hands at 0.15, 0.87 with one hand at 0.3), but the
+// force-distribution task's own wrenches, a vertical palm force (inside the mu 1.2 pyramid),
+// still need 2.8x and 5.1x the 8 N·m of arm_*_6: eq. 11's ratios cannot ask for the horizontal
+// internal force that relieves the wrists (docs/control.md, "Section 5.2 on the 45° plates").
+TEST(PlanFeasibility, TurnedHandsOnThe45DegreePlatesFitOnlyWithInternalForces) {
+  const Analysis a("multi_contact_turned.yaml", 6);
+  ASSERT_EQ(a.phases.size(), 6u);
+  const auto wrist = [&](int j) {
+    const std::string& n = a.model.jointNames()[j];
+    return n.find("arm_left_6") == 0 || n.find("arm_right_6") == 0;
+  };
+  for (const auto& p : a.phases) {
+    EXPECT_TRUE(p.reached) << "phase " << p.phase << ": " << p.ik_error;
+    EXPECT_GE(p.joint_range_margin, 0.1 - 1e-9);
+    expectEquilibriumWithTheShares(a, p);
+    EXPECT_TRUE(p.planned_in_pyramids) << "phase " << p.phase;
+    EXPECT_GE(p.com_margin, 0.08) << "phase " << p.phase;
+    if (p.phase == 0) continue;  // feet only
+    EXPECT_GT(p.planned.worst_ratio, 1.5) << "phase " << p.phase;
+    EXPECT_TRUE(wrist(p.planned.worst_joint)) << a.model.jointNames()[p.planned.worst_joint];
+  }
+  // Phase 3: RF-RH-LH, hands at 0.15 each; phase 5: RF-LF-RH, one hand at 0.3.
+  EXPECT_GT(a.phases[3].planned.worst_ratio, 2.5);
+  EXPECT_GT(a.phases[5].planned.worst_ratio, 4.5);
+  EXPECT_LT(a.phases[3].best.worst_ratio, 0.5);
+  EXPECT_GT(a.phases[3].best.worst_ratio, 0.3);
+  EXPECT_LT(a.phases[5].best.worst_ratio, 1.0);
+  EXPECT_GT(a.phases[5].best.worst_ratio, 0.75);
+}
+
 TEST(PlanFeasibility, LevelPlatesFitEvenTheForceDistributionTasksWrenches) {
   const Analysis a("multi_contact_level.yaml", 6);
   for (const auto& p : a.phases) {

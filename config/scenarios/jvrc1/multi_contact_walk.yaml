@@ -6,9 +6,14 @@
 # (eq. 50), compliant soles and palms and the robot config's sensor noise. It starts from the
 # quadruple-support stance of stand_multi_contact.yaml (the plan's first phase, the hands' reach,
 # is skipped). Why JVRC-1 and not TALOS: docs/control.md, "Section 5.2: per-phase feasibility".
+# EXPERIMENTAL — does not succeed yet: falls at 11.6 s (7.2 s on the unpadded plates). The plates
+# are rubber-padded (mu 1.2, config/worlds/jvrc1/guardrail_padded.yaml; the plan's palm pyramids
+# likewise): a vertical palm force on a 45° plate is on the edge of a mu = 1 cone. What is open:
+# docs/control.md, "Section 5.2 on the 45° plates"; the test is
+# MultiContactWalkSlow.DISABLED_JvrcWalksOnThe45DegreePlates.
 name: jvrc1_multi_contact_walk
 robot: ../../robots/jvrc1.yaml
-world: ../../worlds/jvrc1/guardrail.yaml
+world: ../../worlds/jvrc1/guardrail_padded.yaml
 controller:
   type: wbc
   preset: multi_contact
