@@ -1,6 +1,7 @@
 // `mcid campaign` and `mcid reproduce` without simulating: the expansion into runs, the merge of
 // summaries into fall rates with Wilson intervals, goals, resumption, bad files, the Slurm script,
 // and the reproduce table's reporting of missing scenarios and finished rows.
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -114,7 +115,7 @@ TEST(CampaignCli, DryRunExpandsStudiesConditionsAndSeedsDeterministically) {
 }
 
 TEST(CampaignCli, TheShippedCampaignsAndTheOutcomeTableLoad) {
-  for (const char* name : {"smoke", "robustness", "push_recovery"}) {
+  for (const char* name : {"smoke", "robustness", "push_recovery", "robustness_levels"}) {
     const std::string file = sourceRoot() + "/config/campaigns/" + name + ".yaml";
     EXPECT_NO_THROW(config::loadCampaign(file)) << file;
   }
@@ -327,6 +328,93 @@ TEST(CampaignCli, TheReadmeOutcomeTableIsInTheGeneratorsFormat) {
   // No block at all is bad input.
   EXPECT_EQ(runMcid("reproduce --check-readme " + writeTempFile("README.md", "# x\n")).exit_code,
             2);
+}
+
+/// The cells of a markdown table row ("| a | b |" -> {"a", "b"}); empty when it is not one.
+std::vector<std::string> tableCells(const std::string& line) {
+  std::vector<std::string> cells;
+  if (line.size() < 4 || line.rfind("| ", 0) != 0 || line.compare(line.size() - 2, 2, " |"))
+    return cells;
+  std::string inner = line.substr(2, line.size() - 4);
+  for (std::size_t at; (at = inner.find(" | ")) != std::string::npos; inner.erase(0, at + 3))
+    cells.push_back(inner.substr(0, at));
+  cells.push_back(inner);
+  return cells;
+}
+
+TEST(CampaignCli, TheDocumentedFallRatesAreTheShippedCampaignsWilsonIntervals) {
+  // docs/campaigns.md quotes the tables of `mcid campaign
+  // config/campaigns/robustness_levels.yaml`'s report.md between markers, and pooled rows. Each row
+  // must be in the report's format; the report's rows are the shipped campaign's conditions in
+  // order, each with its seed count; each rate is k/n and each interval the Wilson closed form
+  // (wilson() above) for its own k and n; each pooled row ("pooled <study> <level>") is the sum of
+  // that study's conditions at the level.
+  const config::Campaign campaign =
+      config::loadCampaign(sourceRoot() + "/config/campaigns/robustness_levels.yaml");
+  struct Condition {
+    std::string study, label;
+    std::size_t runs;
+  };
+  std::vector<Condition> expected;
+  for (const auto& study : campaign.studies) {
+    std::vector<std::string> labels = {""};
+    for (const auto& axis : study.grid) {
+      std::vector<std::string> crossed;
+      for (const auto& prefix : labels)
+        for (const auto& value : axis.values)
+          crossed.push_back(prefix + (prefix.empty() ? "" : " ") + value.label);
+      labels = crossed;
+    }
+    for (const auto& l : labels)
+      expected.push_back({study.name, l.empty() ? "baseline" : l, study.seeds.size()});
+  }
+  ASSERT_EQ(expected.size(), 16u);  // two studies of 2 x 2 x 2 levels
+
+  const std::string docs = readFile(sourceRoot() + "/docs/campaigns.md");
+  const auto begin = docs.find("<!-- mcid campaign robustness_levels: begin -->");
+  const auto end = docs.find("<!-- mcid campaign robustness_levels: end -->");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  std::size_t row = 0, pooled = 0;
+  std::vector<std::array<int, 3>> counts;  // runs, falls, missed of each condition, in order
+  for (const auto& line : lines(docs.substr(begin, end - begin))) {
+    const auto cells = tableCells(line);
+    if (cells.size() != 7 || cells[0] == "condition" || cells[0].rfind("---", 0) == 0) continue;
+    const int runs = std::stoi(cells[1]), falls = std::stoi(cells[2]);
+    const int missed = std::stoi(cells[5]), without_summary = std::stoi(cells[6]);
+    EXPECT_EQ(without_summary, 0) << line;  // the quoted campaign ran to the end
+    const int n = runs - without_summary;
+    ASSERT_GT(n, 0) << line;
+    EXPECT_EQ(cells[3], pct(static_cast<double>(falls) / n)) << line;
+    const auto [lo, hi] = wilson(falls, n);
+    EXPECT_EQ(cells[4], "[" + pct(lo) + ", " + pct(hi) + "]") << line;
+    EXPECT_GE(missed, 0) << line;
+    if (cells[0].rfind("pooled ", 0) == 0) {
+      std::istringstream words(cells[0].substr(7));
+      std::string study, level;
+      words >> study >> level;
+      std::array<int, 3> sum{0, 0, 0};
+      int matched = 0;
+      for (std::size_t c = 0; c < counts.size(); ++c) {
+        const std::string label = " " + expected[c].label + " ";
+        if (expected[c].study != study || label.find(" " + level + " ") == std::string::npos)
+          continue;
+        ++matched;
+        for (int i = 0; i < 3; ++i) sum[i] += counts[c][i];
+      }
+      EXPECT_GT(matched, 1) << line;
+      EXPECT_EQ((std::array<int, 3>{runs, falls, missed}), sum) << line;
+      ++pooled;
+      continue;
+    }
+    ASSERT_LT(row, expected.size()) << line;
+    EXPECT_EQ(cells[0], expected[row].label) << line;
+    EXPECT_EQ(static_cast<std::size_t>(runs), expected[row].runs) << line;
+    counts.push_back({runs, falls, missed});
+    ++row;
+  }
+  EXPECT_EQ(row, expected.size());
+  EXPECT_EQ(pooled, 4u);
 }
 
 }  // namespace
