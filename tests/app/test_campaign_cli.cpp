@@ -115,7 +115,8 @@ TEST(CampaignCli, DryRunExpandsStudiesConditionsAndSeedsDeterministically) {
 }
 
 TEST(CampaignCli, TheShippedCampaignsAndTheOutcomeTableLoad) {
-  for (const char* name : {"smoke", "robustness", "push_recovery", "robustness_levels"}) {
+  for (const char* name :
+       {"smoke", "robustness", "push_recovery", "robustness_levels", "uneven_model_error"}) {
     const std::string file = sourceRoot() + "/config/campaigns/" + name + ".yaml";
     EXPECT_NO_THROW(config::loadCampaign(file)) << file;
   }
