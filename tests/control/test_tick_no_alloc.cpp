@@ -123,8 +123,8 @@ TEST(TickNoAlloc, FourContacts) {
     AllocationCounter count;
     const TickStatus st = s.controller->update(s.measurements, s.output);
     allocations += count.allocations();
-    ASSERT_TRUE(st.ok()) << i << ": " << safetyReasonName(st.safety) << ", "
-                         << measurementFaultName(st.fault) << " " << st.fault_index;
+    ASSERT_TRUE(st.ok()) << i << ": " << toString(st.safety) << ", " << toString(st.fault) << " "
+                         << st.fault_index;
     s.plant->step(s.output.joint_torques, 1e-3);
   }
   EXPECT_EQ(s.controller->qpVariables(), 100);
