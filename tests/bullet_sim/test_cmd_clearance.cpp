@@ -63,6 +63,18 @@ TEST(CmdClearance, TheEntranceLeavesTalosThePapersClearanceAtItsUpperArms) {
   EXPECT_LT(paper["passages"][0]["clearance_per_side"].get<double>(), -0.07);
 }
 
+TEST(CmdClearance, MeshCollidersCountAsThePlantsHulls) {
+  // JVRC-1's colliders are meshes with ready convex hulls (config/robots/jvrc1.yaml): every one
+  // counts, none is skipped, and the widest links at hip height are its thighs or hands.
+  const auto j = clearance(sourceRoot() + "/config/scenarios/jvrc1/flat_walk.yaml --slab 0.7,0.8");
+  EXPECT_EQ(j["skipped_meshes"].get<int>(), 0);
+  const auto& robot = j["slabs"][0]["robot"];
+  EXPECT_GT(robot["width"].get<double>(), 0.3);
+  EXPECT_LT(robot["width"].get<double>(), 0.9);
+  EXPECT_GT(robot["y_max"].get<double>(), 0.0);
+  EXPECT_LT(robot["y_min"].get<double>(), 0.0);
+}
+
 TEST(CmdClearance, TextOutputAndBadInput) {
   const CliResult ok = runMcid("clearance " + scenario("flat_walk.yaml") + " --slab 1.025,1.075");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
