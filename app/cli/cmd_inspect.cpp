@@ -180,7 +180,7 @@ void printText(const Model& model, const std::string& path, double height) {
                  case 1:
                    return j.name;
                  case 2:
-                   return j.continuous ? "continuous" : toString(j.type);
+                   return std::string(j.continuous ? "continuous" : toString(j.type));
                  case 3:
                    return std::to_string(j.q_index);
                  case 4:
