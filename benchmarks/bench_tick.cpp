@@ -1,14 +1,21 @@
 // The whole control tick on TALOS standing with 2 contacts (soles, bipedal preset) and 4
 // (soles and palms, multi-contact preset), in closed loop with the rigid-contact plant. One
-// benchmark iteration = one tick (plant step untimed); median and p99 as counters.
+// benchmark iteration = one tick (plant step untimed); median and p99 as counters. Also the
+// centroidal re-plan of issue 10.5 alone (one call per tick when enabled), for its ratio to the
+// tick in the same run:
+//   taskset -c 1 build/benchmarks/bench_tick
+#include <chrono>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/paths.hpp"
+#include "mcid/config/plan_loader.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/model/urdf_parser.hpp"
+#include "mcid/planning/centroidal_replanner.hpp"
+#include "mcid/planning/com_trajectory_optimizer.hpp"
 #include "mcid/testing/qp_benchmark.hpp"
 #include "mcid/testing/tick_benchmark.hpp"
 
@@ -40,6 +47,38 @@ BENCHMARK(BM_ControlTick)
     ->UseManualTime()
     ->Iterations(3000)
     ->Unit(benchmark::kMicrosecond);
+
+// One re-plan step per iteration over the walk's reference, the clock holding every 20th tick
+// (its cost does not depend on the rate: the same exact pendulum step each tick).
+void BM_CentroidalReplan(benchmark::State& state) {
+  const mcid::ContactPlan plan =
+      mcid::config::loadContactPlan(mcid::config::dataRoot() + "/config/plans/bipedal_walk.yaml");
+  const mcid::CentroidalReference reference = mcid::optimizeComTrajectory(plan);
+  mcid::CentroidalReplanSettings settings;
+  settings.enabled = true;
+  mcid::CentroidalReplanner replanner(settings);
+  mcid::CentroidalState sample, out;
+  reference.sample(0.0, sample);
+  replanner.reset(sample);
+  const auto& samples = reference.samples();
+  std::vector<double> us;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const mcid::CentroidalState& plan_now = samples[k++ % samples.size()];
+    const double rate = k % 20 == 0 ? 0.0 : 1.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    replanner.update(1e-3, plan_now, rate, out);
+    benchmark::DoNotOptimize(out.com.data());
+    const double t =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(t * 1e-6);
+    us.push_back(t);
+  }
+  state.counters["median_us"] = mcid::percentile(us, 0.5);
+  state.counters["p99_us"] = mcid::percentile(us, 0.99);
+}
+
+BENCHMARK(BM_CentroidalReplan)->UseManualTime()->Iterations(100000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

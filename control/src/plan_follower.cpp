@@ -11,11 +11,13 @@ PlanFollower::PlanFollower(ContactPlan plan,
                            CentroidalReference centroidal,
                            const ContactSet& contacts,
                            double ramp_time,
-                           const PlanClockSettings& clock)
+                           const PlanClockSettings& clock,
+                           const CentroidalReplanSettings& replan)
     : plan_(std::move(plan)),
       centroidal_(std::move(centroidal)),
       swings_(planSwings(plan_)),
       clock_(plan_, clock),
+      replanner_(replan),
       ramp_time_(ramp_time) {
   MCID_THROW_UNLESS(ramp_time > 0.0, InputError, "plan follower: ramp_time must be > 0");
   MCID_THROW_UNLESS(!centroidal_.empty(), InputError, "plan follower: empty centroidal reference");
@@ -68,7 +70,10 @@ void PlanFollower::planApproaches(const std::vector<Transform>& start_poses) {
 void PlanFollower::reset(double plan_time) {
   clock_.reset(plan_time);
   reference_.plan_time = plan_time;
+  reference_.rate = 1.0;
   sample();
+  reference_.centroidal = reference_.plan_centroidal;
+  replanner_.reset(reference_.plan_centroidal);
 }
 
 void PlanFollower::update(double dt, const ContactSet& contacts) {
@@ -78,6 +83,10 @@ void PlanFollower::update(double dt, const ContactSet& contacts) {
   reference_.plan_time = clock_.update(dt, in_contact_);
   reference_.rate = clock_.rate();
   sample();
+  if (replanner_.settings().enabled)
+    replanner_.update(dt, reference_.plan_centroidal, reference_.rate, reference_.centroidal);
+  else
+    reference_.centroidal = reference_.plan_centroidal;
 }
 
 void PlanFollower::sample() {
@@ -86,7 +95,7 @@ void PlanFollower::sample() {
   const ContactPhase& phase = plan_.phases[k];
   const double t0 = plan_.phaseStart(k), t1 = t0 + phase.duration;
   reference_.phase = k;
-  centroidal_.sample(t, reference_.centroidal);
+  centroidal_.sample(t, reference_.plan_centroidal);
   const double rate = reference_.rate;
   double yaw_x = 0.0, yaw_y = 0.0;
   for (std::size_t c = 0; c < reference_.contacts.size(); ++c) {

@@ -94,6 +94,9 @@ void WholeBodyController::registerLogSignals(LogRegistry& r) {
   r.addVector("com_est", s.data->com_position.data(), 3, xyz);
   r.addVector("dcm_des", s.dcm.dcmDesired().data(), 2, xy);
   r.addVector("dcm_est", s.dcm.dcm().data(), 2, xy);
+  // The plan sampled at plan time, which the re-planned reference (issue 10.5) steers back to.
+  r.addVector("dcm_plan", s.follower.reference().plan_centroidal.dcm.data(), 2, xy);
+  r.addVector("zmp_plan", s.follower.reference().plan_centroidal.zmp.data(), 2, xy);
   r.addVector("base_est", s.estimator.configuration().data(), 7,
               {"x", "y", "z", "qx", "qy", "qz", "qw"});
   for (int c = 0; c < s.contacts.size(); ++c) {

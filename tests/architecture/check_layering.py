@@ -43,6 +43,7 @@ PLANNING_REFERENCE_TYPES = {
     "smooth_step.hpp",  # the ramp profile the plan's ratios use
     "centroidal_reference.hpp",  # sampled CoM/ZMP/DCM reference (the optimiser's output type)
     "plan_clock.hpp",  # plan time vs wall time (late/early touchdown)
+    "centroidal_replanner.hpp",  # the per-tick CoM/DCM reference under the plan clock (10.5)
     "swing_trajectory.hpp",  # swing-foot reference sampled by the controller
     "polygon.hpp",  # 2-D polygon geometry
 }

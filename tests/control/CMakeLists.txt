@@ -13,6 +13,7 @@ mcid_add_test(test_wbc_bullet SOURCES test_wbc_bullet.cpp LIBS nlohmann_json::nl
 mcid_add_test(test_wbc_bullet_slow SOURCES test_wbc_bullet_slow.cpp LIBS nlohmann_json::nlohmann_json mcid::bullet_sim
               LABELS slow TIMEOUT 1800)
 mcid_add_test(test_plan_follower SOURCES test_plan_follower.cpp LIBS mcid::control mcid::config)
+mcid_add_test(test_centroidal_replan SOURCES test_centroidal_replan.cpp LIBS mcid::control mcid::config)
 mcid_add_test(test_imu_calibration SOURCES test_imu_calibration.cpp LIBS mcid::control)
 mcid_add_test(test_joint_limits SOURCES test_joint_limits.cpp LIBS mcid::control)
 mcid_add_test(test_floating_base_estimator SOURCES test_floating_base_estimator.cpp

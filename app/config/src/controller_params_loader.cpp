@@ -295,7 +295,7 @@ ControllerParams readControllerParams(const YamlNode& root) {
   if (root.has("transitions")) {
     const YamlNode t = root["transitions"];
     t.allowOnly({"ramp_time", "contact_force_threshold", "max_phase_shift", "catch_up_time",
-                 "measured_zmp_min_weight_fraction"});
+                 "measured_zmp_min_weight_fraction", "centroidal_replan"});
     p.transitions.ramp_time = t.getDouble("ramp_time", p.transitions.ramp_time);
     p.transitions.contact_force_threshold =
         t.getDouble("contact_force_threshold", p.transitions.contact_force_threshold);
@@ -308,6 +308,21 @@ ControllerParams readControllerParams(const YamlNode& root) {
     if (!(p.transitions.measured_zmp_min_weight_fraction >= 0.0 &&
           p.transitions.measured_zmp_min_weight_fraction <= 1.0))
       t["measured_zmp_min_weight_fraction"].fail("must be in [0, 1]");
+    if (t.has("centroidal_replan")) {
+      const YamlNode r = t["centroidal_replan"];
+      r.allowOnly({"enabled", "dcm_time_constant", "max_zmp_shift", "zmp_smoothing_time",
+                   "height_bandwidth"});
+      CentroidalReplanSettings& c = p.transitions.centroidal_replan;
+      c.enabled = r.getBool("enabled", c.enabled);
+      c.dcm_time_constant = r.getDouble("dcm_time_constant", c.dcm_time_constant);
+      if (!(c.dcm_time_constant > 0.0)) r["dcm_time_constant"].fail("must be > 0 s");
+      c.max_zmp_shift = r.getDouble("max_zmp_shift", c.max_zmp_shift);
+      if (!(c.max_zmp_shift >= 0.0)) r["max_zmp_shift"].fail("must be >= 0 m");
+      c.zmp_smoothing_time = r.getDouble("zmp_smoothing_time", c.zmp_smoothing_time);
+      if (!(c.zmp_smoothing_time > 0.0)) r["zmp_smoothing_time"].fail("must be > 0 s");
+      c.height_bandwidth = r.getDouble("height_bandwidth", c.height_bandwidth);
+      if (!(c.height_bandwidth > 0.0)) r["height_bandwidth"].fail("must be > 0 1/s");
+    }
   }
   if (root.has("safety")) {
     const YamlNode s = root["safety"];

@@ -17,6 +17,7 @@
 #include "mcid/control/safe_command.hpp"
 #include "mcid/control/task_params.hpp"
 #include "mcid/control/torque_law.hpp"
+#include "mcid/planning/centroidal_replanner.hpp"
 
 namespace mcid {
 
@@ -50,6 +51,9 @@ struct ContactTransitionParams {
   /// The measured ZMP (DCM feedback) is updated only while the sensed vertical force exceeds this
   /// fraction of the robot's weight; below it (e.g. in the air) it keeps its last value.
   double measured_zmp_min_weight_fraction = 0.1;
+  /// The centroidal reference re-planned for the clock's holds and catch-ups (issue 10.5;
+  /// off: the plan sampled at plan time).
+  CentroidalReplanSettings centroidal_replan;
 };
 
 struct ControllerParams {

@@ -13,6 +13,7 @@
 #include "mcid/control/frame_task.hpp"
 #include "mcid/model/spatial.hpp"
 #include "mcid/planning/centroidal_reference.hpp"
+#include "mcid/planning/centroidal_replanner.hpp"
 #include "mcid/planning/contact_plan.hpp"
 #include "mcid/planning/plan_clock.hpp"
 #include "mcid/planning/swing_trajectory.hpp"
@@ -31,7 +32,8 @@ struct ContactReference {
 struct MotionReference {
   double plan_time = 0.0;
   int phase = 0;
-  CentroidalState centroidal;
+  CentroidalState centroidal;       ///< the reference (re-planned for the clock when enabled)
+  CentroidalState plan_centroidal;  ///< the plan sampled at plan time (plan-time derivatives)
   std::vector<ContactReference> contacts;  ///< ContactSet order
   double base_yaw = 0.0;                   ///< desired base yaw (ZYX)
   double rate = 1.0;                       ///< dτ/dt of the plan clock
@@ -44,7 +46,8 @@ class PlanFollower {
                CentroidalReference centroidal,
                const ContactSet& contacts,
                double ramp_time,
-               const PlanClockSettings& clock);
+               const PlanClockSettings& clock,
+               const CentroidalReplanSettings& replan = {});
 
   void reset(double plan_time = 0.0);
   /// Contacts that join the plan only after its first phase (e.g. hands reaching for their
@@ -53,13 +56,15 @@ class PlanFollower {
   /// approaches of an earlier call. Allocates (call at start, not per tick).
   void planApproaches(const std::vector<Transform>& start_poses);
   /// Advances the clock by dt with the contacts' detected touch (contact-set order) and samples
-  /// the plan at the new plan time.
+  /// the plan at the new plan time; with the re-plan enabled, the centroidal reference is the
+  /// pendulum of centroidal_replanner.hpp driven by the plan at that time.
   void update(double dt, const ContactSet& contacts);
 
   const MotionReference& reference() const { return reference_; }
   const ContactPlan& plan() const { return plan_; }
   const CentroidalReference& centroidal() const { return centroidal_; }
   const PlanClock& clock() const { return clock_; }
+  const CentroidalReplanner& replanner() const { return replanner_; }
   bool finished() const { return reference_.plan_time >= plan_.duration(); }
 
  private:
@@ -69,6 +74,7 @@ class PlanFollower {
   CentroidalReference centroidal_;
   std::vector<SwingTrajectory> swings_;
   PlanClock clock_;
+  CentroidalReplanner replanner_;
   double ramp_time_;
   std::vector<int> plan_index_;  ///< contact-set index → plan contact index
   Eigen::Array<bool, Eigen::Dynamic, 1> in_contact_;

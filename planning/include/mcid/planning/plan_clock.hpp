@@ -7,8 +7,8 @@
 //  - late touchdown: at the planned landing time without contact, plan time holds (rate 0) until
 //    contact is reported or `max_shift` has passed.
 // Plan time is continuous, so every plan-derived reference (swing poses, ratios, CoM, ZMP) stays
-// continuous; their time derivatives scale with rate(). The CoM reference is not re-optimised:
-// the DCM balance control absorbs the change of timing.
+// continuous; their time derivatives scale with rate(). The CoM reference is sampled at plan
+// time, or re-planned for the clock's timing by CentroidalReplanner (issue 10.5).
 
 #include <vector>
 

@@ -1,0 +1,66 @@
+#pragma once
+// The centroidal reference re-planned every tick for the plan clock's timing (issue 10.5). The
+// plan clock (plan_clock.hpp) holds a phase for a late touchdown (rate 0) and catches up after
+// an early one (rate > 1). Sampling the offline CoM at plan time then gives a reference that is
+// not a pendulum trajectory: held, the CoM stops while its velocity keeps the plan's value
+// (ξ_d = c_d + ċ_d/ω sits ċ/ω ahead of a CoM that does not move); warped (ċ_d = r dc/dτ), it
+// asks a single-support pendulum to stop, which no ZMP in the foot can do.
+//
+// Here the reference is a linear inverted pendulum (eqs. 30-31) driven by the plan's ZMP at the
+// clock's plan time, so the ZMP follows the clock (its support polygons do) and the CoM obeys
+// the pendulum whatever the rate:
+//   ξ̇ = ω (ξ − u),   ċ = ω (ξ − c),   u = p(τ) + δ,   p = ξ_plan − ξ̇_plan / ω,
+// p being the ZMP that makes the plan an exact pendulum (the optimiser keeps it, the ZMP of
+// eq. 12 implied by the CoM, in the support region; it departs from the desired ZMP by the fit's
+// residual), so that on time (r = 1, δ = 0) the pendulum reproduces the plan. δ steers the reference's DCM back to
+// the plan's DCM at the clock's time, ξ_plan(τ): δ → clamp(k (ξ − ξ_plan(τ)), ±max_zmp_shift)
+// with k = 1 + 1/(ω T) (the DCM error then decays as e^{−t/T}), low-passed so that the ZMP, and
+// with it c̈ = ω (ξ̇ − ċ), stays continuous. While the clock holds, δ relaxes to 0: the ZMP stays
+// where the plan holds it and the CoM moves on as the pendulum does (what the robot, its foot
+// not yet down, can do); after the touchdown δ brings the reference back to the plan, shifted by
+// the hold. The pendulum is stepped exactly (constant u over a tick), so c, ċ, c̈, ξ and ξ̇ are
+// continuous and consistent with each other for any rate. The height, which no pendulum
+// constrains, follows the time-warped plan (c_z(τ), r ċ_z, r² c̈_z) through a critically damped
+// third-order filter: position, velocity and acceleration continuous across rate steps.
+// Fixed-size state, allocation-free, a few exponentials per tick.
+
+#include <Eigen/Core>
+
+#include "mcid/planning/centroidal_reference.hpp"
+
+namespace mcid {
+
+struct CentroidalReplanSettings {
+  /// Off: the reference is the plan sampled at plan time (velocity and acceleration unscaled).
+  bool enabled = false;
+  double dcm_time_constant = 0.3;  ///< s: T above, the decay of the DCM error to the plan
+  double max_zmp_shift = 0.10;     ///< m: bound on each component of δ
+  double zmp_smoothing_time = 0.02;  ///< s: first-order filter of δ (keeps c̈ continuous)
+  double height_bandwidth = 30.0;    ///< 1/s: triple pole of the height filter
+};
+
+class CentroidalReplanner {
+ public:
+  /// Validates the settings (InputError naming the setting).
+  explicit CentroidalReplanner(const CentroidalReplanSettings& settings = {});
+
+  /// Back on the plan: the reference equals `plan` (the plan sampled at the clock's time).
+  void reset(const CentroidalState& plan);
+  /// One tick of dt s of wall time: `plan` is the plan sampled at the clock's new plan time
+  /// (plan-time derivatives), `rate` the clock's dτ/dt over the tick. Writes the re-planned
+  /// reference (wall-time derivatives) into `out`. Allocation-free.
+  void update(double dt, const CentroidalState& plan, double rate, CentroidalState& out);
+
+  const CentroidalReplanSettings& settings() const { return settings_; }
+  /// δ, the current ZMP shift that steers the reference to the plan (m).
+  const Eigen::Vector2d& zmpShift() const { return zmp_shift_; }
+
+ private:
+  CentroidalReplanSettings settings_;
+  Eigen::Vector2d dcm_ = Eigen::Vector2d::Zero(), com_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zmp_shift_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d omega_ = Eigen::Vector2d::Zero();  ///< ω of the last tick (for ω̇)
+  Eigen::Vector3d height_ = Eigen::Vector3d::Zero();  ///< z, ż, z̈
+};
+
+}  // namespace mcid
