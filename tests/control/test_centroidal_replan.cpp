@@ -4,13 +4,13 @@
 // are its velocity and acceleration, the DCM is c + ċ/ω and its finite differences its velocity,
 // and it rejoins the plan at the clock's time after the event. On time it is the plan. The plan
 // sampled at plan time (the default) fails the same finite-difference check during a hold.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include <gtest/gtest.h>
+
 #include "mcid/config/paths.hpp"
 #include "mcid/config/plan_loader.hpp"
 #include "mcid/control/contact_set.hpp"
@@ -82,10 +82,10 @@ CentroidalReference* CentroidalReplanTest::centroidal_ = nullptr;
 /// The largest departures, over consecutive ticks, of the sampled reference from its own
 /// derivatives (trapezoidal finite differences), and of the DCM from c + ċ/ω.
 struct Consistency {
-  double velocity = 0.0;      ///< m/s: |Δc/dt − mean ċ|, x, y, z
-  double acceleration = 0.0;  ///< m/s²: |Δċ/dt − mean c̈|
-  double dcm = 0.0;           ///< m: |ξ − (c + ċ/ω)|
-  double dcm_velocity = 0.0;  ///< m/s: |Δξ/dt − mean ξ̇|
+  double velocity = 0.0;           ///< m/s: |Δc/dt − mean ċ|, x, y, z
+  double acceleration = 0.0;       ///< m/s²: |Δċ/dt − mean c̈|
+  double dcm = 0.0;                ///< m: |ξ − (c + ċ/ω)|
+  double dcm_velocity = 0.0;       ///< m/s: |Δξ/dt − mean ξ̇|
   double acceleration_step = 0.0;  ///< m/s² per tick: |Δc̈|
 };
 
@@ -94,13 +94,15 @@ Consistency consistency(const std::vector<Tick>& ticks, std::size_t from, std::s
   for (std::size_t k = from + 1; k < to; ++k) {
     const CentroidalState& a = ticks[k - 1].ref;
     const CentroidalState& b = ticks[k].ref;
-    const Eigen::Vector3d v_fd = (b.com - a.com) / kDt, a_fd = (b.com_velocity - a.com_velocity) / kDt;
-    out.velocity = std::max(out.velocity, (v_fd - 0.5 * (a.com_velocity + b.com_velocity)).cwiseAbs().maxCoeff());
-    out.acceleration = std::max(
-        out.acceleration,
-        (a_fd - 0.5 * (a.com_acceleration + b.com_acceleration)).cwiseAbs().maxCoeff());
-    out.acceleration_step =
-        std::max(out.acceleration_step, (b.com_acceleration - a.com_acceleration).cwiseAbs().maxCoeff());
+    const Eigen::Vector3d v_fd = (b.com - a.com) / kDt,
+                          a_fd = (b.com_velocity - a.com_velocity) / kDt;
+    out.velocity = std::max(out.velocity,
+                            (v_fd - 0.5 * (a.com_velocity + b.com_velocity)).cwiseAbs().maxCoeff());
+    out.acceleration =
+        std::max(out.acceleration,
+                 (a_fd - 0.5 * (a.com_acceleration + b.com_acceleration)).cwiseAbs().maxCoeff());
+    out.acceleration_step = std::max(
+        out.acceleration_step, (b.com_acceleration - a.com_acceleration).cwiseAbs().maxCoeff());
     const Eigen::Vector2d dcm = b.com.head<2>() + b.com_velocity.head<2>().cwiseQuotient(b.omega);
     out.dcm = std::max(out.dcm, (b.dcm - dcm).cwiseAbs().maxCoeff());
     const Eigen::Vector2d xi_fd = (b.dcm - a.dcm) / kDt;
@@ -202,8 +204,8 @@ TEST_F(CentroidalReplanTest, AnEarlyTouchdownKeepsTheReferenceConsistentAndRejoi
   const std::vector<Tick> ticks = run(true, 5.0, early);
   const std::size_t fast = firstTick(ticks, [](const Tick& t) { return t.rate > 1.5; });
   ASSERT_LT(fast, ticks.size());
-  const std::size_t done =
-      firstTick(ticks, [](const Tick& t) { return t.wall > 2.65 && std::abs(t.rate - 1.0) < 1e-9; });
+  const std::size_t done = firstTick(
+      ticks, [](const Tick& t) { return t.wall > 2.65 && std::abs(t.rate - 1.0) < 1e-9; });
   ASSERT_LT(done, ticks.size());
   EXPECT_NEAR(ticks.back().plan_time - ticks.back().wall, 0.1, 2e-3);  // caught up
 

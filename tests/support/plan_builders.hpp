@@ -11,7 +11,8 @@
 
 namespace mcid::test {
 
-inline PhaseContact phaseContact(int contact, const Eigen::Vector3d& p_WS,
+inline PhaseContact phaseContact(int contact,
+                                 const Eigen::Vector3d& p_WS,
                                  const Eigen::Vector3d& ratio) {
   PhaseContact x;
   x.contact = contact;

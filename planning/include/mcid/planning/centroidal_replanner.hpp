@@ -12,16 +12,16 @@
 //   ξ̇ = ω (ξ − u),   ċ = ω (ξ − c),   u = p(τ) + δ,   p = ξ_plan − ξ̇_plan / ω,
 // p being the ZMP that makes the plan an exact pendulum (the optimiser keeps it, the ZMP of
 // eq. 12 implied by the CoM, in the support region; it departs from the desired ZMP by the fit's
-// residual), so that on time (r = 1, δ = 0) the pendulum reproduces the plan. δ steers the reference's DCM back to
-// the plan's DCM at the clock's time, ξ_plan(τ): δ → clamp(k (ξ − ξ_plan(τ)), ±max_zmp_shift)
-// with k = 1 + 1/(ω T) (the DCM error then decays as e^{−t/T}), low-passed so that the ZMP, and
-// with it c̈ = ω (ξ̇ − ċ), stays continuous. While the clock holds, δ relaxes to 0: the ZMP stays
-// where the plan holds it and the CoM moves on as the pendulum does (what the robot, its foot
-// not yet down, can do); after the touchdown δ brings the reference back to the plan, shifted by
-// the hold. The pendulum is stepped exactly (constant u over a tick), so c, ċ, c̈, ξ and ξ̇ are
-// continuous and consistent with each other for any rate. The height, which no pendulum
-// constrains, follows the time-warped plan (c_z(τ), r ċ_z, r² c̈_z) through a critically damped
-// third-order filter: position, velocity and acceleration continuous across rate steps.
+// residual), so that on time (r = 1, δ = 0) the pendulum reproduces the plan. δ steers the
+// reference's DCM back to the plan's DCM at the clock's time, ξ_plan(τ): δ → clamp(k (ξ −
+// ξ_plan(τ)), ±max_zmp_shift) with k = 1 + 1/(ω T) (the DCM error then decays as e^{−t/T}),
+// low-passed so that the ZMP, and with it c̈ = ω (ξ̇ − ċ), stays continuous. While the clock holds, δ
+// relaxes to 0: the ZMP stays where the plan holds it and the CoM moves on as the pendulum does
+// (what the robot, its foot not yet down, can do); after the touchdown δ brings the reference back
+// to the plan, shifted by the hold. The pendulum is stepped exactly (constant u over a tick), so c,
+// ċ, c̈, ξ and ξ̇ are continuous and consistent with each other for any rate. The height, which no
+// pendulum constrains, follows the time-warped plan (c_z(τ), r ċ_z, r² c̈_z) through a critically
+// damped third-order filter: position, velocity and acceleration continuous across rate steps.
 // Fixed-size state, allocation-free, a few exponentials per tick.
 
 #include <Eigen/Core>
@@ -33,8 +33,8 @@ namespace mcid {
 struct CentroidalReplanSettings {
   /// Off: the reference is the plan sampled at plan time (velocity and acceleration unscaled).
   bool enabled = false;
-  double dcm_time_constant = 0.3;  ///< s: T above, the decay of the DCM error to the plan
-  double max_zmp_shift = 0.10;     ///< m: bound on each component of δ
+  double dcm_time_constant = 0.3;    ///< s: T above, the decay of the DCM error to the plan
+  double max_zmp_shift = 0.10;       ///< m: bound on each component of δ
   double zmp_smoothing_time = 0.02;  ///< s: first-order filter of δ (keeps c̈ continuous)
   double height_bandwidth = 30.0;    ///< 1/s: triple pole of the height filter
 };
@@ -59,7 +59,7 @@ class CentroidalReplanner {
   CentroidalReplanSettings settings_;
   Eigen::Vector2d dcm_ = Eigen::Vector2d::Zero(), com_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_shift_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d omega_ = Eigen::Vector2d::Zero();  ///< ω of the last tick (for ω̇)
+  Eigen::Vector2d omega_ = Eigen::Vector2d::Zero();   ///< ω of the last tick (for ω̇)
   Eigen::Vector3d height_ = Eigen::Vector3d::Zero();  ///< z, ż, z̈
 };
 
