@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How far two `mcid run`s of the same scenario part: the horizontal distance between their true
 CoMs over time, log scale, one curve per pair (e.g. a run and the same run with 0.001 deg more
-initial yaw: docs/control.md, "The scaffold walk is chaotic").
+initial yaw: docs/control.md, "The scaffold walk").
 
 usage: /usr/bin/python3 app/plots/plot_divergence.py OUT.png LABEL=DIR_A,DIR_B ...
 """

@@ -4,9 +4,9 @@
 # (arm_*_2 +-0.1 rad: 0.8323 m at the guardrails' height, `mcid clearance` on this file); the
 # sway of the walk makes them hit the guardrails (the paper's Figure 4). Success: no fall, the
 # plan finishes, the final CoM within 5 cm of the plan, and the arms did meet the guardrails.
-# Measured: the arms hit the guardrails from 1.56 s (11 episodes in the first 8 s,
-# test_collision_walks_slow); the walk itself is chaotic and does not finish robustly (1 of 6
-# runs with 0-0.01 deg of initial yaw succeeds; docs/control.md, "The scaffold walk is chaotic").
+# Measured (realistic sensing, the default of `mcid run`): succeeds on 6 of 6 runs with 0 to
+# +-0.01 deg of initial yaw, final CoM 0.3-0.5 cm from the plan, 13-17 arm-guardrail contact
+# episodes from 1.6 s (test_collision_walks_slow; docs/control.md, "The scaffold walk").
 name: scaffold_walk
 robot: ../robots/talos.yaml
 world: ../worlds/scaffold.yaml
@@ -22,6 +22,15 @@ controller:
     # The base yaw from the gyro, as in uneven_walk.yaml and entrance_walk.yaml: the hits turn
     # the robot, which the plan's yaw does not see (3 of 6 perturbed runs finish, 1 of 6 with it).
     estimator: {anchor: touchdown, yaw: gyro}
+    # Eq. 27's bound on the base's angular integral term, sized to TALOS in Bullet: with the
+    # paper's 5 deg/s^2 it is 1.4-1.7 N.m, below the 7-8 N.m (median) of unmodelled wrench that
+    # the joints' friction puts on the base, so the base's angular rows set eq. 28's epsilon on
+    # almost every tick and scale the joints' integral terms away with them: the swing ankle
+    # sticks in its stiction, the foot pitches -0.3 rad at heel strike, the heel lands early
+    # and the plan clock catches up at 2.4x, which the CoM reference does not follow (falls in
+    # 6 of 6 runs). 25 deg/s^2 puts the bound at that median (docs/control.md, "The scaffold
+    # walk": heel-strike pitch within 0.06 rad of flat, no catch-up, 6 of 6 runs succeed).
+    anti_windup: {max_base_angular_acceleration_deg: [25, 25, 25]}
     # The paper's self-collision constraint (section 3.3.4) for the pairs these walks bring close:
     # an arm pushed in by a guardrail or a post must not hit the torso or a leg.
     self_collision:

@@ -104,6 +104,14 @@ void PlanFollower::sample() {
       ref.local_cop = contact.local_cop;
       ref.target.pose.translation = contact.p_WS;
       ref.target.pose.rotation = contact.R_WS;
+      if (clock_.holdingContact() == pc && clock_.settings().descent_speed > 0.0) {
+        // Late touchdown: the landing is enlarged (section 5.1) by moving on into the surface
+        // until the F/T sensor reports the contact or the hold times out.
+        const double v = clock_.settings().descent_speed;
+        const Eigen::Vector3d normal = contact.R_WS.col(2);
+        ref.target.pose.translation -= normal * (v * clock_.heldTime());
+        ref.target.velocity.head<3>() = -v * normal;
+      }
       // Ramp in after a touchdown at the phase start, out before a release at the phase end.
       const bool touched_down_here = k > 0 && plan_.phases[k - 1].find(pc) < 0;
       const bool released_after =

@@ -14,9 +14,12 @@ constexpr double kTimeEpsilon = 1e-9;
 
 PlanClock::PlanClock(const ContactPlan& plan, const PlanClockSettings& settings)
     : settings_(settings), contact_count_(static_cast<int>(plan.contacts.size())) {
-  MCID_THROW_UNLESS(settings.max_shift >= 0.0 && settings.catch_up_time > 0.0, InputError,
-                    "PlanClock: expected max_shift >= 0 and catch_up_time > 0, got ",
-                    settings.max_shift, " and ", settings.catch_up_time);
+  MCID_THROW_UNLESS(
+      settings.max_shift >= 0.0 && settings.catch_up_time > 0.0 && settings.descent_speed >= 0.0,
+      InputError,
+      "PlanClock: expected max_shift >= 0, catch_up_time > 0 and descent_speed >= "
+      "0, got ",
+      settings.max_shift, ", ", settings.catch_up_time, " and ", settings.descent_speed);
   for (int k = 0; k + 1 < static_cast<int>(plan.phases.size()); ++k)
     for (const PhaseContact& pc : plan.phases[k + 1].contacts)
       if (plan.phases[k].find(pc.contact) < 0)

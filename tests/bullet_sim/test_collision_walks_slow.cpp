@@ -1,9 +1,9 @@
 // The walks of section 5.1 b, c through `mcid run` (label slow): the uneven floor on seeds 1 and 6
 // finishes; in the scaffold the arms meet the guardrails (the paper's Figure 4) and the summary
-// and the log report it; the scaffold walk is chaotic (a 0.001 deg change of the initial yaw
-// changes its outcome) where the flat walk is not; the entrance walk finishes while the upper
-// arms hit the posts. Open (issue 12, docs/control.md, "The scaffold walk is chaotic"): the
-// scaffold walk does not finish robustly (its finishing test is disabled).
+// and the log report it; the hits amplify a tiny perturbation of the scaffold walk where the flat
+// walk does not, but no longer past a centimetre; the scaffold walk finishes on perturbed runs;
+// the entrance walk finishes while the upper arms hit the posts (docs/control.md, "The scaffold
+// walk").
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -78,9 +78,8 @@ TEST(CollisionWalksSlow, EntranceWalkFinishesWhileTheUpperArmsHitThePosts) {
 }
 
 // The first 8 s of the 11-step walk inside the scaffold (3.3 cm per side, eq. 13 anchored at
-// touchdown, the yaw from the gyro), before any run of it falls: the arms hit the guardrails from
-// 1.56 s (10 episodes, 95 N·s measured), the summary names the arm links and the rails, the log
-// marks the first hit.
+// touchdown, the yaw from the gyro): the arms hit the guardrails from 1.63 s (8 episodes, 88 N·s
+// measured), the summary names the arm links and the rails, the log marks the first hit.
 TEST(CollisionWalksSlow, InTheScaffoldTheArmsMeetTheGuardrailsAndTheRunReportsIt) {
   const ScenarioRun run = runScenario("scaffold_walk.yaml", "scaffold_8s", "--duration 8");
   ASSERT_FALSE(run.summary.is_null()) << run.output;
@@ -125,11 +124,12 @@ double maxComDivergence(const ScenarioRun& a, const ScenarioRun& b) {
   return d;
 }
 
-// Why the scaffold walk's outcome is not a property of a commit (docs/control.md, "The scaffold
-// walk is chaotic"): 0.001 deg of initial yaw (0.3 µm of CoM) grows past 1 cm by 7.4 s in the
-// scaffold, where the arm–guardrail impacts amplify it, and stays below 30 µm over the same 9 s
-// of the flat walk (measured: 15 cm by 9 s; 26 µm).
-TEST(CollisionWalksSlow, TheScaffoldWalkAmplifiesATinyPerturbationTheFlatWalkDoesNot) {
+// The arm–guardrail impacts amplify a tiny perturbation (0.001 deg of initial yaw, 0.3 µm of CoM)
+// where the flat walk only carries it along, but with eq. 27's base bound sized to TALOS
+// (scaffold_walk.yaml) it no longer grows chaotically: measured 0.69 mm by 9 s in the scaffold
+// against 26 µm on the flat walk; with the paper's 5 deg/s² it grew past 1 cm by 7.4 s and
+// decided the walk's outcome (docs/control.md, "The scaffold walk").
+TEST(CollisionWalksSlow, TheHitsAmplifyATinyPerturbationButNoLongerPastACentimetre) {
   // On the ideal plant: the test measures the dynamics' sensitivity, and realistic sensing's
   // noise (seeded, but fed through a turned robot) separates even the flat walks by 0.7 mm.
   const std::string nine = "--duration 9 " + kIdealPlant + " ";
@@ -142,27 +142,36 @@ TEST(CollisionWalksSlow, TheScaffoldWalkAmplifiesATinyPerturbationTheFlatWalkDoe
     ASSERT_FALSE(r->summary.is_null()) << r->output;
     ASSERT_EQ(r->summary["fell"], false) << r->output;
   }
-  EXPECT_GT(maxComDivergence(scaffold, scaffold_tilted), 0.005);
-  EXPECT_LT(maxComDivergence(flat, flat_tilted), 1e-4);
+  const double in_scaffold = maxComDivergence(scaffold, scaffold_tilted);
+  const double on_flat = maxComDivergence(flat, flat_tilted);
+  EXPECT_LT(on_flat, 1e-4);
+  EXPECT_GT(in_scaffold, 5.0 * on_flat);
+  EXPECT_LT(in_scaffold, 0.005);
 }
 
-// The goal of issue 12.2 (section 5.1 b), not met robustly: the 11-step walk inside the scaffold
-// finishes, the final CoM within 5 cm of the plan, the yaw deviation reported, the arms hit the
-// guardrails. It passed at bb631df and fails on later commits, but neither is a property of the
-// code: of the nominal run and five runs with 0.001-0.01 deg of initial yaw, 3 of 6 succeed at
-// bb631df, 1 of 6 at 2eeb3d9 and 3 of 6 with the gyro's yaw (docs/control.md). Disabled until the
-// walk succeeds on all of them; run it with --gtest_also_run_disabled_tests.
-TEST(CollisionWalksSlow, DISABLED_ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
-  for (const char* yaw : {"0", "0.001", "-0.001", "0.003", "-0.003", "0.01"}) {
+// Issue 12.2 (section 5.1 b): the 11-step walk inside the scaffold finishes, the final CoM within
+// 5 cm of the plan, the yaw deviation reported, the arms hit the guardrails, with the robot's
+// realistic sensing (`mcid run`'s default). Measured on 6 of 6 runs with 0, ±0.001, ±0.003 and
+// +0.01 deg of initial yaw: final CoM 0.3-0.5 cm, yaw deviation 0.4-0.5 deg, 13-17 contact
+// episodes; four of them here (with the paper's 5 deg/s² base bound 0 of 6 finished).
+TEST(CollisionWalksSlow, ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
+  for (const char* yaw : {"0", "0.001", "-0.003", "0.01"}) {
     const ScenarioRun run = runScenario("scaffold_walk.yaml", std::string("scaffold_") + yaw,
                                         std::string("--set initial_state.yaw_deg=") + yaw);
     ASSERT_FALSE(run.summary.is_null()) << run.output;
     EXPECT_EQ(run.exit_code, 0) << yaw << ": " << run.output;
     EXPECT_EQ(run.summary["fell"], false) << yaw;
     EXPECT_EQ(run.metric("plan_finished"), 1.0) << yaw;
-    EXPECT_LT(run.metric("final_com_error_xy"), 0.05) << yaw;
-    EXPECT_LT(run.metric("max_yaw_deviation_deg"), 5.0) << yaw;
-    EXPECT_GE(run.metric("unexpected_contacts"), 5.0) << yaw;
+    EXPECT_LT(run.metric("final_com_error_xy"), 0.015) << yaw;  // the criterion is 5 cm
+    EXPECT_EQ(run.summary["success"], true) << yaw;
+    EXPECT_LT(run.metric("max_yaw_deviation_deg"), 1.5) << yaw;
+    EXPECT_GE(run.metric("unexpected_contacts"), 8.0) << yaw;
+    int arm_on_rail = 0;
+    for (const auto& c : run.summary["unexpected_contacts"])
+      for (const auto& o : c["obstacles"])
+        if (o.get<std::string>().rfind("guardrail_", 0) == 0 && isArm(c["link"].get<std::string>()))
+          ++arm_on_rail;
+    EXPECT_GE(arm_on_rail, 2) << yaw;
   }
 }
 

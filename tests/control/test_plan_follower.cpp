@@ -94,6 +94,43 @@ TEST_F(PlanFollowerTest, EarlyTouchdownSkipsAheadAndLateOneHolds) {
   EXPECT_TRUE(late.reference().contacts[1].enabled);
 }
 
+// transitions.descent_speed: while plan time holds for a late landing, the swing foot's target
+// moves on into the floor at that speed (along the placement's normal), from the landing pose, so
+// that a foot that trails its swing reaches the ground; it is the placement again once the
+// contact is detected. Off (0), the target stays at the landing pose.
+TEST_F(PlanFollowerTest, ALateLandingsTargetDescendsIntoTheFloorWhileThePlanHolds) {
+  for (const double speed : {0.0, 0.1}) {
+    ContactSet c = contacts();
+    PlanFollower f(*plan_, *centroidal_, c, 0.05, {0.2, 0.1, speed});
+    // The right foot swings from 2.0 s to 2.7 s (plan time) and touches 0.15 s late.
+    double wall = 0.0;
+    const auto step = [&](double until) {
+      for (; wall < until - 1e-9; wall += 1e-3) {
+        for (int k = 0; k < 2; ++k)
+          c.state(k).force_sensor_in_contact = k == 0 || wall < 2.0 || wall >= 2.85;
+        f.update(1e-3, c);
+      }
+    };
+    step(2.8);  // 0.1 s into the hold
+    const ContactReference& right = f.reference().contacts[1];
+    const ContactPhase& landed = plan_->phases[f.reference().phase];
+    const int i = landed.find(plan_->contactIndex("right_sole"));
+    ASSERT_GE(i, 0) << speed;
+    const double landing_z = landed.contacts[i].p_WS.z();
+    EXPECT_NEAR(f.reference().plan_time, 2.7, 1e-9) << speed;
+    EXPECT_EQ(f.clock().holdingContact(), 1) << speed;
+    EXPECT_NEAR(f.clock().heldTime(), 0.1, 1.5e-3) << speed;
+    EXPECT_NEAR(right.target.pose.translation.z(), landing_z - speed * 0.1, 2e-4) << speed;
+    EXPECT_NEAR(right.target.velocity.z(), -speed, 1e-12) << speed;
+    EXPECT_NEAR(right.target.velocity.head<2>().norm(), 0.0, 1e-12) << speed;
+    step(2.9);  // touched down at 2.85 s: the placement again
+    EXPECT_EQ(f.clock().holdingContact(), -1) << speed;
+    EXPECT_NEAR(f.reference().contacts[1].target.pose.translation.z(), landing_z, 1e-12) << speed;
+    EXPECT_NEAR(f.reference().contacts[1].target.velocity.norm(), 0.0, 1e-12) << speed;
+  }
+  EXPECT_THROW(PlanClock(*plan_, {0.2, 0.1, -0.1}), InputError);
+}
+
 TEST_F(PlanFollowerTest, RejectsAContactThePlanDoesNotHave) {
   const std::vector<Eigen::Vector2d> palm{
       {0.05, 0.08}, {-0.05, 0.08}, {-0.05, -0.08}, {0.05, -0.08}};

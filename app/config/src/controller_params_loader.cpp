@@ -295,7 +295,7 @@ ControllerParams readControllerParams(const YamlNode& root) {
   if (root.has("transitions")) {
     const YamlNode t = root["transitions"];
     t.allowOnly({"ramp_time", "contact_force_threshold", "max_phase_shift", "catch_up_time",
-                 "measured_zmp_min_weight_fraction"});
+                 "descent_speed", "measured_zmp_min_weight_fraction"});
     p.transitions.ramp_time = t.getDouble("ramp_time", p.transitions.ramp_time);
     p.transitions.contact_force_threshold =
         t.getDouble("contact_force_threshold", p.transitions.contact_force_threshold);
@@ -303,6 +303,9 @@ ControllerParams readControllerParams(const YamlNode& root) {
     p.transitions.catch_up_time = t.getDouble("catch_up_time", p.transitions.catch_up_time);
     if (!(p.transitions.catch_up_time > 0.0))
       t["catch_up_time"].fail("catch_up_time must be > 0 s");
+    p.transitions.descent_speed = t.getDouble("descent_speed", p.transitions.descent_speed);
+    if (!(p.transitions.descent_speed >= 0.0))
+      t["descent_speed"].fail("descent_speed must be >= 0 m/s");
     p.transitions.measured_zmp_min_weight_fraction = t.getDouble(
         "measured_zmp_min_weight_fraction", p.transitions.measured_zmp_min_weight_fraction);
     if (!(p.transitions.measured_zmp_min_weight_fraction >= 0.0 &&

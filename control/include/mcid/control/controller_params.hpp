@@ -47,6 +47,8 @@ struct ContactTransitionParams {
   double contact_force_threshold = 50;  ///< N of normal force for touchdown detection
   double max_phase_shift = 0.2;         ///< s: contact-detection adjustment of a phase (5.1)
   double catch_up_time = 0.1;           ///< s of wall time over which an early landing is caught up
+  /// m/s: a late landing's target moves on into the surface while plan time holds (0: stays)
+  double descent_speed = 0.0;
   /// The measured ZMP (DCM feedback) is updated only while the sensed vertical force exceeds this
   /// fraction of the robot's weight; below it (e.g. in the air) it keeps its last value.
   double measured_zmp_min_weight_fraction = 0.1;

@@ -21,6 +21,12 @@ namespace mcid {
 struct PlanClockSettings {
   double max_shift = 0.2;      ///< s: largest advance or delay of one landing
   double catch_up_time = 0.1;  ///< s of wall time over which an early landing is caught up
+  /// m/s: while plan time holds for a late touchdown, the swinging contact's target keeps moving
+  /// along its surface normal into the surface at this speed (the swing phase enlarged until
+  /// contact is detected, section 5.1), so that a foot that trails its swing reaches the ground
+  /// instead of hovering at the landing pose; 0 holds the target at the landing pose. Applied
+  /// by PlanFollower.
+  double descent_speed = 0.0;
 };
 
 enum class ClockEvent { none, early_touchdown, hold_for_touchdown, touchdown, hold_timeout };
@@ -44,6 +50,11 @@ class PlanClock {
   double rate() const { return rate_; }
   /// Plan time minus elapsed wall time since reset (> 0: ahead of schedule).
   double shift() const { return plan_time_ - reset_time_ - wall_time_; }
+  /// Plan contact whose late touchdown plan time is holding for (-1: none).
+  int holdingContact() const { return holding_ >= 0 ? landings_[holding_].contact : -1; }
+  /// Wall time spent holding for it so far (s).
+  double heldTime() const { return holding_ >= 0 ? held_ : 0.0; }
+  const PlanClockSettings& settings() const { return settings_; }
   /// What the last update did.
   ClockEvent lastEvent() const { return last_event_; }
 
