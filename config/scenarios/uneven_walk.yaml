@@ -13,10 +13,16 @@ controller:
   params:
     # The base yaw integrated from the gyro instead of the plan's (a deviation from the paper,
     # which merges the desired yaw; docs/control.md, "The uneven floor"): the tiles turn the
-    # robot by 1-4 deg, which the plan's yaw does not see. 9 of seeds 1-10 finish (6 of 10 with
-    # the plan's yaw). Eq. 13 keeps the paper's planned anchors (with `anchor: touchdown` too,
-    # seed 2 finishes and seed 1 falls).
+    # robot by 1-4 deg, which the plan's yaw does not see (6 of seeds 1-10 finished with the
+    # plan's yaw). Eq. 13 keeps the paper's planned anchors (with `anchor: touchdown` too, seed 2
+    # finishes and seed 1 falls).
     estimator: {yaw: gyro}
+    # A late landing keeps descending while the plan clock holds (section 5.1's enlarged phase):
+    # a swing foot that trails its plan over a low tile is still 1-2 cm up when the 0.2 s hold
+    # times out, the plan then loads it and the robot falls over it (seed 2, a knee on a tile
+    # at 8.2 s). With the descent the 10 seeds 1-10 finish the plan without a fall (ideal plant;
+    # final CoM 1.2-4.3 cm, seed 7 5.5 cm; docs/control.md, "The uneven floor").
+    transitions: {descent_speed: 0.1}
 duration: 18.0
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1

@@ -1,9 +1,9 @@
-// The walks of section 5.1 b, c through `mcid run` (label slow): the uneven floor on seeds 1 and 6
-// finishes; in the scaffold the arms meet the guardrails (the paper's Figure 4) and the summary
-// and the log report it; the hits amplify a tiny perturbation of the scaffold walk where the flat
-// walk does not, but no longer past a centimetre; the scaffold walk finishes on perturbed runs;
-// the entrance walk finishes while the upper arms hit the posts (docs/control.md, "The scaffold
-// walk").
+// The walks of section 5.1 b, c through `mcid run` (label slow): the uneven floor on seeds 1, 2
+// and 6 finishes; in the scaffold the arms meet the guardrails (the paper's Figure 4) and the
+// summary and the log report it; the hits amplify a tiny perturbation of the scaffold walk where
+// the flat walk does not, but no longer past a centimetre; the scaffold walk finishes on perturbed
+// runs; the entrance walk finishes while the upper arms hit the posts (docs/control.md, "The
+// scaffold walk").
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -28,20 +28,28 @@ void expectUnevenSeedFinishes(const std::string& seed) {
   EXPECT_LT(run.metric("final_com_error_xy"), 0.05);
   const double yaw = run.metric("max_yaw_deviation_deg");
   EXPECT_GE(yaw, 0.0);
-  EXPECT_LT(yaw, 2.0);  // the gyro's yaw: 0.4-1.1 deg on seeds 1-10 (1.4-3.7 with the plan's)
+  EXPECT_LT(yaw, 2.0);  // the gyro's yaw: 0.4-1.2 deg on seeds 1-10 (1.4-3.7 with the plan's)
   EXPECT_EQ(run.metric("unexpected_contacts"), 0.0);  // the tiles are ground, the soles expected
   ::testing::Test::RecordProperty("final_com_error_xy",
                                   ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
 // Seed 1 of the uneven tiles (1 cm): the plan finishes, the final CoM within 5 cm of the plan
-// (3.7 cm measured), the yaw deviation is reported (0.9 deg measured).
+// (3.5 cm measured), the yaw deviation is reported (0.6 deg measured).
 TEST(CollisionWalksSlow, UnevenFloorSeedOneFinishes) { expectUnevenSeedFinishes("1"); }
 
 // Seed 6, which falls at 13.6 s with the plan's yaw (max yaw deviation 2.7 deg unseen by the
-// estimator), finishes with the gyro's (final CoM 2.2 cm, yaw 0.8 deg measured).
+// estimator), finishes with the gyro's (final CoM 3.3 cm, yaw 0.8 deg measured).
 TEST(CollisionWalksSlow, UnevenFloorSeedSixFinishesWithTheGyrosYaw) {
   expectUnevenSeedFinishes("6");
+}
+
+// Seed 2, which fell at 8.2 s (a late landing over a low tile: the right foot still 2.3 cm up
+// when the plan clock's 0.2 s hold timed out, the plan loaded it, a knee on a tile), finishes
+// now that the late landing keeps descending (uneven_walk.yaml's transitions.descent_speed;
+// final CoM 2.75 cm, yaw 0.8 deg measured).
+TEST(CollisionWalksSlow, UnevenFloorSeedTwoFinishesWithTheLateLandingDescending) {
+  expectUnevenSeedFinishes("2");
 }
 
 bool isArm(const std::string& link) { return link.rfind("arm_", 0) == 0; }
@@ -111,6 +119,23 @@ TEST(CollisionWalksSlow, InTheScaffoldTheArmsMeetTheGuardrailsAndTheRunReportsIt
     }
   ASSERT_LT(first_marked, marked.size()) << "the log marks no unexpected contact";
   EXPECT_NEAR(t[first_marked], first, 0.0015);
+  // Issue 12.5, the anti-windup during the hits: eq. 28's ε on the ticks with an unexpected
+  // contact (measured over the whole walk: mean 1.034, max 1.42 in the hits, against 1.015 and
+  // 1.09 on the other ticks; with the paper's 5 deg/s² bound it reached 22 in the hit before the
+  // fall). The scaling stays gentle while the arms are on the rails.
+  const auto& epsilon = log["antiwindup_factor"];
+  double hit_sum = 0.0, hit_max = 0.0;
+  int hit_ticks = 0;
+  for (std::size_t i = 0; i < marked.size(); ++i)
+    if (marked[i] > 0.0) {
+      hit_sum += epsilon[i];
+      hit_max = std::max(hit_max, epsilon[i]);
+      ++hit_ticks;
+    }
+  ASSERT_GT(hit_ticks, 100);
+  EXPECT_GE(hit_sum / hit_ticks, 1.0);
+  EXPECT_LT(hit_sum / hit_ticks, 1.1);
+  EXPECT_LT(hit_max, 2.0);
 }
 
 /// Largest horizontal distance between the true CoMs of two runs' logs over their common rows.
