@@ -2,8 +2,9 @@
 // and 6 finishes; in the scaffold the arms meet the guardrails (the paper's Figure 4) and the
 // summary and the log report it; the hits amplify a tiny perturbation of the scaffold walk where
 // the flat walk does not, but no longer past a centimetre; the scaffold walk finishes on perturbed
-// runs; the entrance walk finishes while the upper arms hit the posts (docs/control.md, "The
-// scaffold walk").
+// runs; the entrance walk finishes while the upper arms hit the posts; section 5.3.1's ablation
+// in the scaffold and over the uneven floor (docs/control.md, "The scaffold walk", "The
+// anti-windup ablation").
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -198,6 +199,44 @@ TEST(CollisionWalksSlow, ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
           ++arm_on_rail;
     EXPECT_GE(arm_on_rail, 2) << yaw;
   }
+}
+
+/// `mcid run` of a walk with the anti-windup off at `lambda` (section 5.3.1), with the robot's
+/// realistic sensing and without the QP's wall-clock budget, as `mcid reproduce` runs the rows.
+ScenarioRun runWithoutAntiWindup(const std::string& scenario, const std::string& lambda) {
+  return runScenario(scenario + ".yaml", scenario + "_no_aw_" + lambda,
+                     "--set controller.params.qp.time_limit_fraction=0 "
+                     "--set controller.params.anti_windup.enabled=false "
+                     "--set controller.params.torque_law.lambda=" +
+                         lambda);
+}
+
+// Section 5.3.1 in the scaffold (docs/control.md, "The anti-windup ablation"): without the
+// anti-windup at λ = 2 the walk finishes (0.8 cm measured), where the paper's became unstable.
+// The λ = 0.2 row (falls at 10.6 s) is not asserted: its last second costs ~400 s of wall time
+// (349 QP failures, each answered by Ipopt).
+TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaTwoTheScaffoldWalkStillFinishes) {
+  const ScenarioRun high = runWithoutAntiWindup("scaffold_walk", "2.0");
+  ASSERT_FALSE(high.summary.is_null()) << high.output;
+  EXPECT_EQ(high.summary["success"], true) << high.output;
+  EXPECT_LT(high.metric("final_com_error_xy"), 0.02);  // 0.8 cm measured
+  EXPECT_GE(high.metric("unexpected_contacts"), 8.0);  // 18 episodes measured
+}
+
+// Section 5.3.1 on the uneven tiles without the entrance (seed 1): without the anti-windup at
+// λ = 0.2 the walk falls (14.2 s measured), at λ = 2 it finishes 7.4 cm from the plan, missing the
+// 5 cm criterion (the paper: both unstable); with it, 4.2 cm (realistic sensing).
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheUnevenWalkFallsAtLowGainAndMissesAtHigh) {
+  const ScenarioRun low = runWithoutAntiWindup("uneven_walk", "0.2");
+  ASSERT_FALSE(low.summary.is_null()) << low.output;
+  EXPECT_EQ(low.summary["fell"], true);
+  EXPECT_GT(low.summary["fall_time"].get<double>(), 11.0);  // 14.2 s measured
+  const ScenarioRun high = runWithoutAntiWindup("uneven_walk", "2.0");
+  ASSERT_FALSE(high.summary.is_null()) << high.output;
+  EXPECT_EQ(high.summary["fell"], false);
+  EXPECT_EQ(high.metric("plan_finished"), 1.0);
+  EXPECT_GT(high.metric("final_com_error_xy"), 0.05);  // 7.4 cm measured
+  EXPECT_LT(high.metric("final_com_error_xy"), 0.10);
 }
 
 }  // namespace
