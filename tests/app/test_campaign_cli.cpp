@@ -343,15 +343,18 @@ std::vector<std::string> tableCells(const std::string& line) {
   return cells;
 }
 
-TEST(CampaignCli, TheDocumentedFallRatesAreTheShippedCampaignsWilsonIntervals) {
-  // docs/campaigns.md quotes the tables of `mcid campaign
-  // config/campaigns/robustness_levels.yaml`'s report.md between markers, and pooled rows. Each row
-  // must be in the report's format; the report's rows are the shipped campaign's conditions in
-  // order, each with its seed count; each rate is k/n and each interval the Wilson closed form
-  // (wilson() above) for its own k and n; each pooled row ("pooled <study> <level>") is the sum of
-  // that study's conditions at the level.
+/// docs/campaigns.md quotes the tables of `mcid campaign config/campaigns/<file>`'s report.md
+/// between `<!-- mcid campaign <block>: begin/end -->` markers, and pooled rows. Each row must be
+/// in the report's format; the report's rows are the shipped campaign's conditions in order, each
+/// with its seed count; each rate is k/n and each interval the Wilson closed form (wilson() above)
+/// for its own k and n; each pooled row ("pooled <study> <level>") is the sum of that study's
+/// conditions at the level.
+void expectDocumentedCampaign(const std::string& file,
+                              const std::string& block,
+                              std::size_t conditions,
+                              std::size_t pooled_rows) {
   const config::Campaign campaign =
-      config::loadCampaign(sourceRoot() + "/config/campaigns/robustness_levels.yaml");
+      config::loadCampaign(sourceRoot() + "/config/campaigns/" + file);
   struct Condition {
     std::string study, label;
     std::size_t runs;
@@ -369,11 +372,11 @@ TEST(CampaignCli, TheDocumentedFallRatesAreTheShippedCampaignsWilsonIntervals) {
     for (const auto& l : labels)
       expected.push_back({study.name, l.empty() ? "baseline" : l, study.seeds.size()});
   }
-  ASSERT_EQ(expected.size(), 16u);  // two studies of 2 x 2 x 2 levels
+  ASSERT_EQ(expected.size(), conditions) << file;
 
   const std::string docs = readFile(sourceRoot() + "/docs/campaigns.md");
-  const auto begin = docs.find("<!-- mcid campaign robustness_levels: begin -->");
-  const auto end = docs.find("<!-- mcid campaign robustness_levels: end -->");
+  const auto begin = docs.find("<!-- mcid campaign " + block + ": begin -->");
+  const auto end = docs.find("<!-- mcid campaign " + block + ": end -->");
   ASSERT_NE(begin, std::string::npos);
   ASSERT_NE(end, std::string::npos);
   std::size_t row = 0, pooled = 0;
@@ -415,7 +418,11 @@ TEST(CampaignCli, TheDocumentedFallRatesAreTheShippedCampaignsWilsonIntervals) {
     ++row;
   }
   EXPECT_EQ(row, expected.size());
-  EXPECT_EQ(pooled, 4u);
+  EXPECT_EQ(pooled, pooled_rows);
+}
+
+TEST(CampaignCli, TheDocumentedFallRatesAreTheShippedCampaignsWilsonIntervals) {
+  expectDocumentedCampaign("robustness_levels.yaml", "robustness_levels", 16, 4);  // 2 x 2 x 2 x 2
 }
 
 }  // namespace
