@@ -115,8 +115,8 @@ TEST(CampaignCli, DryRunExpandsStudiesConditionsAndSeedsDeterministically) {
 }
 
 TEST(CampaignCli, TheShippedCampaignsAndTheOutcomeTableLoad) {
-  for (const char* name :
-       {"smoke", "robustness", "push_recovery", "robustness_levels", "uneven_model_error"}) {
+  for (const char* name : {"smoke", "robustness", "push_recovery", "robustness_levels",
+                           "uneven_model_error", "robustness_first60"}) {
     const std::string file = sourceRoot() + "/config/campaigns/" + name + ".yaml";
     EXPECT_NO_THROW(config::loadCampaign(file)) << file;
   }
@@ -349,10 +349,12 @@ std::vector<std::string> tableCells(const std::string& line) {
 /// with its seed count; each rate is k/n and each interval the Wilson closed form (wilson() above)
 /// for its own k and n; each pooled row ("pooled <study> <level>") is the sum of that study's
 /// conditions at the level.
-void expectDocumentedCampaign(const std::string& file,
-                              const std::string& block,
-                              std::size_t conditions,
-                              std::size_t pooled_rows) {
+/// Returns each condition's figures as the README quotes them: "k of n (rate, [lo, hi])".
+std::vector<std::string> expectDocumentedCampaign(const std::string& file,
+                                                  const std::string& block,
+                                                  std::size_t conditions,
+                                                  std::size_t pooled_rows) {
+  std::vector<std::string> quoted;
   const config::Campaign campaign =
       config::loadCampaign(sourceRoot() + "/config/campaigns/" + file);
   struct Condition {
@@ -372,13 +374,14 @@ void expectDocumentedCampaign(const std::string& file,
     for (const auto& l : labels)
       expected.push_back({study.name, l.empty() ? "baseline" : l, study.seeds.size()});
   }
-  ASSERT_EQ(expected.size(), conditions) << file;
+  EXPECT_EQ(expected.size(), conditions) << file;
 
   const std::string docs = readFile(sourceRoot() + "/docs/campaigns.md");
   const auto begin = docs.find("<!-- mcid campaign " + block + ": begin -->");
   const auto end = docs.find("<!-- mcid campaign " + block + ": end -->");
-  ASSERT_NE(begin, std::string::npos);
-  ASSERT_NE(end, std::string::npos);
+  EXPECT_NE(begin, std::string::npos) << block;
+  EXPECT_NE(end, std::string::npos) << block;
+  if (begin == std::string::npos || end == std::string::npos) return quoted;
   std::size_t row = 0, pooled = 0;
   std::vector<std::array<int, 3>> counts;  // runs, falls, missed of each condition, in order
   for (const auto& line : lines(docs.substr(begin, end - begin))) {
@@ -388,7 +391,8 @@ void expectDocumentedCampaign(const std::string& file,
     const int missed = std::stoi(cells[5]), without_summary = std::stoi(cells[6]);
     EXPECT_EQ(without_summary, 0) << line;  // the quoted campaign ran to the end
     const int n = runs - without_summary;
-    ASSERT_GT(n, 0) << line;
+    EXPECT_GT(n, 0) << line;
+    if (n <= 0) return quoted;
     EXPECT_EQ(cells[3], pct(static_cast<double>(falls) / n)) << line;
     const auto [lo, hi] = wilson(falls, n);
     EXPECT_EQ(cells[4], "[" + pct(lo) + ", " + pct(hi) + "]") << line;
@@ -411,18 +415,26 @@ void expectDocumentedCampaign(const std::string& file,
       ++pooled;
       continue;
     }
-    ASSERT_LT(row, expected.size()) << line;
+    EXPECT_LT(row, expected.size()) << line;
+    if (row >= expected.size()) return quoted;
     EXPECT_EQ(cells[0], expected[row].label) << line;
     EXPECT_EQ(static_cast<std::size_t>(runs), expected[row].runs) << line;
     counts.push_back({runs, falls, missed});
+    quoted.push_back(cells[2] + " of " + cells[1] + " (" + cells[3] + ", " + cells[4] + ")");
     ++row;
   }
   EXPECT_EQ(row, expected.size());
   EXPECT_EQ(pooled, pooled_rows);
+  return quoted;
 }
 
 TEST(CampaignCli, TheDocumentedFallRatesAreTheShippedCampaignsWilsonIntervals) {
   expectDocumentedCampaign("robustness_levels.yaml", "robustness_levels", 16, 4);  // 2 x 2 x 2 x 2
+  // The README quotes the shipped-level campaign's two fall rates.
+  const std::string readme = readFile(sourceRoot() + "/README.md");
+  for (const auto& figures :
+       expectDocumentedCampaign("robustness_first60.yaml", "robustness_first60", 2, 0))
+    EXPECT_NE(readme.find(figures), std::string::npos) << figures;
 }
 
 }  // namespace
