@@ -138,6 +138,25 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   EXPECT_EQ(transitions, 22);  // 11 steps: a release and a registration each
 }
 
+// Issue 10.5: with the centroidal reference re-planned for the plan clock the walk finishes and
+// the DCM balance no longer sees the hold's spurious error (ZMP modification 0.047 m at most,
+// against 0.140 m by default), but every landing is late and the plan-anchored estimate drifts:
+// final CoM 3.55 cm against 0.82 (README's known limits, docs/control.md). Ideal plant, no QP
+// budget, as WalksTheElevenStepsToThePlannedCoM.
+TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmError) {
+  const ScenarioRun run =
+      runScenario("flat_walk.yaml", "flat_walk_replan",
+                  kIdealPlant +
+                      " --set controller.params.qp.time_limit_fraction=0"
+                      " --set controller.params.transitions.centroidal_replan.enabled=true");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_LE(run.metric("max_zmp_modification"), 0.06);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.04);
+  RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+}
+
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
 // bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk,
 // against 1.09 and 0.8 cm with s rescaled (the default).
