@@ -7,8 +7,8 @@
 //  - late touchdown: at the planned landing time without contact, plan time holds (rate 0) until
 //    contact is reported or `max_shift` has passed.
 // Plan time is continuous, so every plan-derived reference (swing poses, ratios, CoM, ZMP) stays
-// continuous; their time derivatives scale with rate(). The CoM reference is not re-optimised:
-// the DCM balance control absorbs the change of timing.
+// continuous; their time derivatives scale with rate(). The CoM reference is sampled at plan
+// time, or re-planned for the clock's timing by CentroidalReplanner (issue 10.5).
 
 #include <vector>
 
@@ -22,6 +22,12 @@ namespace mcid {
 struct PlanClockSettings {
   double max_shift = 0.2;      ///< s: largest advance or delay of one landing
   double catch_up_time = 0.1;  ///< s of wall time over which an early landing is caught up
+  /// m/s: while plan time holds for a late touchdown, the swinging contact's target keeps moving
+  /// along its surface normal into the surface at this speed (the swing phase enlarged until
+  /// contact is detected, section 5.1), so that a foot that trails its swing reaches the ground
+  /// instead of hovering at the landing pose; 0 holds the target at the landing pose. Applied
+  /// by PlanFollower.
+  double descent_speed = 0.0;
 };
 
 enum class ClockEvent { kNone, kEarlyTouchdown, kHoldForTouchdown, kTouchdown, kHoldTimeout };
@@ -51,6 +57,11 @@ class PlanClock {
   double rate() const { return rate_; }
   /// Plan time minus elapsed wall time since reset (> 0: ahead of schedule).
   double shift() const { return plan_time_ - reset_time_ - wall_time_; }
+  /// Plan contact whose late touchdown plan time is holding for (-1: none).
+  int holdingContact() const { return holding_ >= 0 ? landings_[holding_].contact : -1; }
+  /// Wall time spent holding for it so far (s).
+  double heldTime() const { return holding_ >= 0 ? held_ : 0.0; }
+  const PlanClockSettings& settings() const { return settings_; }
   /// What the last update did.
   ClockEvent lastEvent() const { return last_event_; }
 
