@@ -4,10 +4,10 @@
     python3 tests/architecture/check_enums.py [SOURCE_ROOT]
 
 Every `enum class` of the libraries and the loaders (core/ … bullet_sim/, testing/, app/) names
-its enumerators kCamelCase. Every one declared in a header also declares a MCID_ENUM_NAMES (or,
-nested in a private section, MCID_ENUM_NAMES_IN_CLASS) table (mcid/core/enum_names.hpp) that
-lists each enumerator once with a snake_case (or hyphenated) name; no hand-written toString /
-...Name() function remains beside it. Enums private to one .cpp file need no names. Exit 1 with
+its enumerators kCamelCase. Every one a user can see (declared in a header, outside a class's
+private section) also declares a MCID_ENUM_NAMES table (mcid/core/enum_names.hpp) that lists each
+enumerator once with a snake_case (or hyphenated) name; no hand-written toString / ...Name()
+function remains beside it. Enums private to a .cpp file or a class need no names. Exit 1 with
 one line per violation.
 """
 
@@ -20,7 +20,7 @@ ROOT = pathlib.Path(_args[0] if _args else pathlib.Path(__file__).parents[2]).re
 DIRS = ["core", "model", "optimization", "planning", "control", "testing", "bullet_sim", "app"]
 
 ENUM = re.compile(r"enum\s+class\s+(\w+)\s*(?::\s*[\w:]+\s*)?\{(.*?)\}", re.S)
-TABLE = re.compile(r"MCID_ENUM_NAMES(?:_IN_CLASS)?\(\s*([\w:]+)\s*,(.*?)\);", re.S)
+TABLE = re.compile(r"MCID_ENUM_NAMES\(\s*([\w:]+)\s*,(.*?)\);", re.S)
 ENTRY = re.compile(r"\{\s*([\w:]+)::(\w+)\s*,\s*\"([^\"]*)\"\s*\}")
 HAND_WRITTEN = re.compile(r"(?:const char\*|std::string_view|std::string)\s+"
                           r"(?:toString|\w+Name)\s*\(\s*(?:const\s+)?(\w+)\s+\w+\s*\)")
@@ -39,7 +39,9 @@ def check(root):
             text = strip_comments(path.read_text(encoding="utf-8"))
             for m in ENUM.finditer(text):
                 names = [e.split("=")[0].strip() for e in m.group(2).split(",") if e.strip()]
-                enums.setdefault((rel, m.group(1)), []).append((rel, names))
+                access = re.findall(r"\b(public|private|protected)\s*:", text[:m.start()])
+                private = bool(access) and access[-1] != "public"
+                enums.setdefault((rel, m.group(1)), []).append((rel, names, private))
                 for n in names:
                     if not re.fullmatch(r"k[A-Z][A-Za-z0-9]*", n):
                         errors.append(f"{rel}: {m.group(1)}::{n}: enumerators are kCamelCase")
@@ -56,9 +58,9 @@ def check(root):
                     errors.append(f"{rel}: a hand-written name function for {m.group(1)}: "
                                   "use its MCID_ENUM_NAMES table and mcid::toString")
     for (rel, enum), decls in sorted(enums.items()):
-        names = decls[0][1]
-        if not rel.endswith(".hpp") and (rel, enum) not in tables:
-            continue  # private to one source file: never printed
+        names, private = decls[0][1], decls[0][2]
+        if (not rel.endswith(".hpp") or private) and (rel, enum) not in tables:
+            continue  # private to a source file or a class: never printed
         if (rel, enum) not in tables:
             errors.append(f"{rel}: enum {enum} has no MCID_ENUM_NAMES table in its header")
             continue

@@ -1,7 +1,7 @@
 // One enumerator style and one toString (issue 15.4): every enum's MCID_ENUM_NAMES table round-
 // trips (toString then enumFromString gives the enumerator back), its names are unique, an
-// unknown name is std::nullopt and a value outside the table prints "?". Written for enums of
-// every module, so a table that drifts from its enum fails here as well as in check_enums.py.
+// unknown name is std::nullopt and a value outside the table prints "?"; all of it constexpr.
+// That every enum has a complete table is checked by tests/architecture/check_enums.py.
 #include <set>
 #include <string>
 
@@ -17,15 +17,6 @@ MCID_ENUM_NAMES(Colour,
                 {Colour::kRed, "red"},
                 {Colour::kDarkGreen, "dark_green"},
                 {Colour::kBlue, "blue"});
-
-class Holder {
- public:
-  static constexpr std::string_view nameOfHidden() { return toString(Hidden::kTwo); }
-
- private:
-  enum class Hidden { kOne, kTwo };
-  MCID_ENUM_NAMES_IN_CLASS(Hidden, {Hidden::kOne, "one"}, {Hidden::kTwo, "two"});
-};
 
 TEST(EnumNames, RoundTripAndUnknowns) {
   for (Colour c : {Colour::kRed, Colour::kDarkGreen, Colour::kBlue}) {
@@ -43,10 +34,9 @@ TEST(EnumNames, RoundTripAndUnknowns) {
   EXPECT_EQ(names.size(), 3u);
 }
 
-TEST(EnumNames, ConstexprAndPrivateNestedEnums) {
+TEST(EnumNames, Constexpr) {
   static_assert(toString(Colour::kBlue) == "blue");
   static_assert(enumFromString<Colour>("red") == Colour::kRed);
-  static_assert(Holder::nameOfHidden() == "two");
   SUCCEED();
 }
 

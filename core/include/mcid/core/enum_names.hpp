@@ -69,11 +69,3 @@ std::string enumNameList() {
     return std::to_array<::mcid::EnumName<Enum>>({__VA_ARGS__}); \
   }                                                              \
   static_assert(true, "MCID_ENUM_NAMES ends with a semicolon")
-
-/// The same for an enum nested in a class's private section (a hidden friend, found by
-/// argument-dependent lookup): write it inside the class, after the enum.
-#define MCID_ENUM_NAMES_IN_CLASS(Enum, ...)                      \
-  [[maybe_unused]] friend constexpr auto mcidEnumNames(Enum) {   \
-    return std::to_array<::mcid::EnumName<Enum>>({__VA_ARGS__}); \
-  }                                                              \
-  static_assert(true, "MCID_ENUM_NAMES_IN_CLASS ends with a semicolon")

@@ -104,10 +104,6 @@ class ComTrajectoryProblem {
     double z_plan = 0.0, z_plan_acc = 0.0;  // the plan's height profile (and z̈)
   };
   enum class Kind { kZmp, kCom, kPendulum };
-  MCID_ENUM_NAMES_IN_CLASS(Kind,
-                           {Kind::kZmp, "zmp"},
-                           {Kind::kCom, "com"},
-                           {Kind::kPendulum, "pendulum"});
   struct Constraint {
     Kind kind = Kind::kZmp;
     int sample = 0;
