@@ -11,11 +11,13 @@ QpPattern buildPattern(int nv,
                        int nj,
                        const std::vector<const Task*>& tasks,
                        int collision_rows,
+                       int contact_rows,
                        std::vector<Eigen::Index>& task_ids,
                        Eigen::Index& release,
                        Eigen::Index& eq,
                        Eigen::Index& torque,
-                       Eigen::Index& collision) {
+                       Eigen::Index& collision,
+                       Eigen::Index& contact) {
   QpPattern p(nv + nrho);
   const auto acc = QpPattern::range(0, nv), gen = QpPattern::range(nv, nrho),
              all = QpPattern::range(0, nv + nrho);
@@ -30,6 +32,7 @@ QpPattern buildPattern(int nv,
   eq = p.addEqualities("underactuation", 6, all);        // eq. 26
   torque = p.addInequalities("torque_limits", nj, all);  // eq. 21
   if (collision_rows > 0) collision = p.addInequalities("self_collision", collision_rows, acc);
+  if (contact_rows > 0) contact = p.addInequalities("contact_consistency", contact_rows, acc);
   return p;
 }
 
@@ -50,11 +53,13 @@ QpFormulation::QpFormulation(const Model& model,
                             nj_,
                             tasks_,
                             self_collision_rows,
+                            params.contact_acceleration_bound > 0.0 ? 6 * contacts.size() : 0,
                             task_ids_,
                             release_task_,
                             eq_id_,
                             torque_id_,
-                            collision_id_)),
+                            collision_id_,
+                            contact_id_)),
       qp_(problem_.makeDenseQp()),
       solver_(params.make_solver ? params.make_solver() : makeQpSolver(params.solver)),
       D_(Eigen::MatrixXd::Zero(nv_, nrho_)),
@@ -64,6 +69,9 @@ QpFormulation::QpFormulation(const Model& model,
                     "QP formulation: the robot must have a floating base");
   MCID_THROW_UNLESS(solver_ != nullptr, InputError,
                     "QP formulation: make_solver returned no solver");
+  MCID_THROW_UNLESS(params.contact_acceleration_bound >= 0.0, InputError,
+                    "QP formulation: contact_acceleration_bound must be >= 0, got ",
+                    params.contact_acceleration_bound);
   problem_.setRegularization(params.regularization);
   problem_.taskMatrix(release_task_).setIdentity();
   problem_.taskTarget(release_task_).setZero();
@@ -126,6 +134,26 @@ void QpFormulation::writeBounds(const ContactSet& contacts,
   }
 }
 
+void QpFormulation::writeContactConsistency(const ContactSet& contacts) {
+  if (contact_id_ < 0) return;
+  auto A = problem_.inequalityMatrix(contact_id_);
+  auto lo = problem_.inequalityLower(contact_id_);
+  auto hi = problem_.inequalityUpper(contact_id_);
+  const double bound = params_.contact_acceleration_bound;
+  for (int c = 0; c < contacts.size(); ++c) {
+    const ContactState& s = contacts.state(c);
+    A.middleRows<6>(6 * c) = s.J;
+    // Only a contact that fully bears load is held: a ramping contact may still land or lift.
+    if (s.enabled && s.activation >= 1.0) {
+      lo.segment<6>(6 * c) = -s.Jdot_v.array() - bound;
+      hi.segment<6>(6 * c) = -s.Jdot_v.array() + bound;
+    } else {
+      lo.segment<6>(6 * c).setConstant(-kQpInfinity);
+      hi.segment<6>(6 * c).setConstant(kQpInfinity);
+    }
+  }
+}
+
 Eigen::Ref<Eigen::MatrixXd> QpFormulation::selfCollisionMatrix() {
   MCID_THROW_UNLESS(collision_id_ >= 0, InputError, "QP formulation: no self-collision rows");
   return problem_.inequalityMatrix(collision_id_);
@@ -139,6 +167,16 @@ Eigen::Ref<Eigen::VectorXd> QpFormulation::selfCollisionLower() {
 const QpResult& QpFormulation::solve() {
   problem_.form(qp_);
   result_ = &solver_->solve(qp_, warm_ ? WarmStart::from_previous : WarmStart::none);
+  contact_rows_released_ = false;
+  if (!result_->solved() && result_->status != QpStatus::time_limit && contact_id_ >= 0) {
+    // Held contacts, torque limits and the joint bounds can leave no solution: solve again with
+    // the contacts as Table 2's tasks only (the slack unbounded) rather than send the safe command.
+    problem_.inequalityLower(contact_id_).setConstant(-kQpInfinity);
+    problem_.inequalityUpper(contact_id_).setConstant(kQpInfinity);
+    problem_.form(qp_);
+    result_ = &solver_->solve(qp_, WarmStart::none);
+    contact_rows_released_ = true;
+  }
   if (result_->solved()) {
     warm_ = true;
     x_ = result_->x;

@@ -397,6 +397,7 @@ TickStatus WholeBodyController::update(const RobotMeasurements& m,
   s.formulation->writeTasks();
   s.formulation->writeDynamics(d, s.contacts, s.torque_law.integralTerm(), s.tau_lo, s.tau_hi);
   s.formulation->writeBounds(s.contacts, s.acc_lo, s.acc_hi);
+  s.formulation->writeContactConsistency(s.contacts);
   const auto t3 = Clock::now();
   const QpResult& result = s.formulation->solve();
   const auto t4 = Clock::now();

@@ -66,6 +66,19 @@ TEST(ControllerParamsLoader, ContactWeightIsSelectableInTheMultiContactPreset) {
   EXPECT_EQ(p.feet.poseTaskWeight(), p.feet.pose.weight);
 }
 
+// Contacts as constraints with bounded slack (issue 11.3): off (0) in the preset, selectable.
+TEST(ControllerParamsLoader, ContactAccelerationBoundIsSelectableInTheMultiContactPreset) {
+  EXPECT_EQ(config::loadControllerParams(config::controllerPresetPath("multi_contact"))
+                .qp.contact_acceleration_bound,
+            0.0);
+  const ControllerParams p = config::loadControllerParams(
+      config::controllerPresetPath("multi_contact"), {"qp.contact_acceleration_bound=0.05"});
+  EXPECT_EQ(p.qp.contact_acceleration_bound, 0.05);
+  EXPECT_NE(errorOf("qp: {contact_acceleration_bound: -1}")
+                .find("qp.contact_acceleration_bound: contact_acceleration_bound must be >= 0"),
+            std::string::npos);
+}
+
 // A support contact's pose target (issue 11.3): the plan's placement by default, the pose at
 // touchdown on request; the multi-contact preset lists the key so that --set reaches it.
 TEST(ControllerParamsLoader, SupportTargetIsSelectableInTheMultiContactPreset) {

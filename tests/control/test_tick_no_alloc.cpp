@@ -131,6 +131,30 @@ TEST(TickNoAlloc, FourContacts) {
   EXPECT_EQ(allocations, 0u);
 }
 
+// Issue 11.3's contact-consistency rows (qp.contact_acceleration_bound > 0): written per tick into
+// the rows reserved at construction. OPEN, disabled: with the bound at 0.05 the tick bench's
+// four-contact stance gets a QP that neither the rows nor the re-solve without them solves at
+// tick 263 (the Ipopt fallback then allocates and takes seconds per tick); the option is
+// experimental and off in every preset until this passes (docs/control.md, issue 11.3).
+TEST(TickNoAlloc, DISABLED_FourContactsWithTheContactConsistencyRows) {
+  const StandingSetup setup;
+  ControllerParams params =
+      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
+  params.qp.contact_acceleration_bound = 0.05;
+  TickBenchSetup s = makeTickBenchSetup(setup.model, setup.robot, params, 4, 3.0);
+  for (int i = 0; i < 200; ++i) s.tick();
+  std::size_t allocations = 0;
+  for (int i = 0; i < 1000; ++i) {
+    s.plant->measure(s.measurements);
+    AllocationCounter count;
+    const TickStatus st = s.controller->update(s.measurements, s.output);
+    allocations += count.allocations();
+    ASSERT_TRUE(st.ok() || st.safety == SafetyReason::kQpTimeLimit) << i;
+    s.plant->step(s.output.joint_torques, 1e-3);
+  }
+  EXPECT_EQ(allocations, 0u);
+}
+
 TEST(TickNoAlloc, TheSafeCommandPaths) {
   const StandingSetup setup(5.0);
   // Measurement faults of every kind, and a QP the active-set solver cannot solve (an absurd

@@ -49,12 +49,18 @@ class QpFormulation {
   void writeBounds(const ContactSet& contacts,
                    const Eigen::Ref<const Eigen::VectorXd>& joint_acc_lower,
                    const Eigen::Ref<const Eigen::VectorXd>& joint_acc_upper);
+  /// Contact-consistency rows (params.contact_acceleration_bound > 0): each fully active
+  /// contact's J α̇ + J̇ v within ±bound; free for contacts disabled or ramping.
+  void writeContactConsistency(const ContactSet& contacts);
   /// Self-collision rows: A (rows × nv) α̇ ≥ lower.
   Eigen::Ref<Eigen::MatrixXd> selfCollisionMatrix();
   Eigen::Ref<Eigen::VectorXd> selfCollisionLower();
 
-  /// Forms and solves the QP, warm-started from the previous tick after the first solve.
+  /// Forms and solves the QP, warm-started from the previous tick after the first solve. With
+  /// contact-consistency rows, a QP they make unsolvable is solved again without them.
   const QpResult& solve();
+  /// Whether the last solve() had to drop the contact-consistency rows.
+  bool contactRowsReleased() const { return contact_rows_released_; }
   void resetWarmStart() { warm_ = false; }
   /// The last solve's result, or nullptr before the first solve.
   const QpResult* lastResult() const { return result_; }
@@ -73,13 +79,15 @@ class QpFormulation {
   int nv_, nrho_, nj_;
   std::vector<const Task*> tasks_;
   std::vector<Eigen::Index> task_ids_;
-  Eigen::Index release_task_ = -1, eq_id_ = -1, torque_id_ = -1, collision_id_ = -1;
+  Eigen::Index release_task_ = -1, eq_id_ = -1, torque_id_ = -1, collision_id_ = -1,
+               contact_id_ = -1;
   QpFormulationParams params_;
   QpProblem problem_;
   DenseQp qp_;
   std::unique_ptr<QpSolver> solver_;
   const QpResult* result_ = nullptr;
   bool warm_ = false;
+  bool contact_rows_released_ = false;
   Eigen::MatrixXd D_;
   Eigen::VectorXd D_rho_, x_;
 };
