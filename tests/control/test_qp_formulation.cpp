@@ -3,9 +3,10 @@
 // - the generalised forces on the floating base vanish: M_b α̇ − D_b ρ + h_b + u_c,b = 0 (eq. 26,
 //   the under-actuation rows carry u_c, so the base is never asked for a torque);
 // - the torque rows include u_c: the torque finally sent, τ = M_j α̇ − D_j ρ + h_j + u_c,j,
-//   stays within [τ_lo, τ_hi], and an active limit moves with u_c.
+//   stays within [τ_lo, τ_hi]: the limit binds on u_r + u_c, not on u_r alone.
 // TALOS on both soles at a seeded configuration, with a posture-like task pulling α̇ to a seeded
 // target, solved by the in-house solver; each check is measured against the solution.
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -130,12 +131,15 @@ TEST_F(QpFormulationTest, TorqueRowsIncludeTheIntegralTerm) {
   Eigen::VectorXd lo = -wide, hi = wide;
   const double limit = free_tau[k] - (free_tau[k] > 0 ? 10.0 : -10.0);
   (free_tau[k] > 0 ? hi : lo)[k] = limit;
-  for (const double u : {0.0, 7.0, -7.0, 25.0}) {
-    // The integral term's share of joint k changes; the torque sent (u_r + u_c) must not.
+  for (const double u : {0.0, 7.0, -7.0, 25.0, -25.0}) {
+    // u_c on joint k shifts the torque sent (u_r + u_c) by u where no limit binds; the limit
+    // holds the sent torque, not u_r: within 10 N·m of it the limit stays active and the torque
+    // sent is the limit whatever u_c's share; a u_c of 25 N·m away from it frees the joint.
     Eigen::VectorXd u_c = zero;
     u_c[6 + k] = u;
     const Eigen::VectorXd tau = solve(u_c, lo, hi).tail(nj_);
-    EXPECT_NEAR(tau[k], limit, 1e-6) << "u_c = " << u;
+    const double expected = std::clamp(free_tau[k] + u, lo[k], hi[k]);
+    EXPECT_NEAR(tau[k], expected, 1e-6) << "u_c = " << u;
     EXPECT_TRUE(((tau.array() >= lo.array() - 1e-6) && (tau.array() <= hi.array() + 1e-6)).all())
         << "u_c = " << u;
   }
