@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "mcid/config/plan_loader.hpp"
+#include "mcid/core/random.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
 #include "mcid/planning/com_trajectory_problem.hpp"
 #include "mcid/planning/feasible_region.hpp"
@@ -93,11 +94,11 @@ TEST(ComTrajectoryProblem, GradientsMatchFiniteDifferences) {
     settings.knot_spacing = 0.05;
     const ComTrajectoryProblem problem(plan, settings);
     std::mt19937 rng(3);
-    // Perturbed so that every term is non-zero, small enough in z that g + z̈ stays > 0.
-    std::normal_distribution<double> noise(0.0, 1.0);
+    // Perturbed so that every term is non-zero, small enough in z that g + z̈ stays > 0 (mcid's
+    // own normal draws: the same numbers with every standard library).
     Eigen::VectorXd x = problem.initialGuess();
     const int n_free = x.size() / (height ? 3 : 2);
-    for (int j = 0; j < x.size(); ++j) x[j] += (j < 2 * n_free ? 0.01 : 2e-4) * noise(rng);
+    for (int j = 0; j < x.size(); ++j) x[j] += (j < 2 * n_free ? 0.01 : 2e-4) * standardNormal(rng);
     expectGradientsMatch(problem, x);
     expectGradientsMatch(problem, problem.initialGuess());
   }
