@@ -9,6 +9,7 @@
 // errors ≤ 0.022 per hold, joint speeds ≤ 0.64 of their limits, contacts move ≤ 6.6 mm.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -41,16 +42,28 @@ double worstSpeedRatio(const RunLog& log, const std::string& robot_file) {
   return worst;
 }
 
+/// What the README states of a walk, measured by expectTheWalkSucceeds.
+struct WalkFigures {
+  double final_com_error = 0.0;   ///< m
+  double worst_palm_error = 0.0;  ///< |mean measured − σ_z| of the worst palm hold
+  double worst_speed_ratio = 0.0;
+  double worst_slip = 0.0;  ///< m
+};
+
 // The success criteria of issue 11.1 on one run (of TALOS unless `robot_file` names another).
-void expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file = "") {
-  ASSERT_EQ(run.exit_code, 0) << run.output;
+WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file = "") {
+  WalkFigures figures;
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  if (run.exit_code != 0) return figures;
   EXPECT_FALSE(run.summary["fell"].get<bool>());
   EXPECT_LE(run.metric("plan_time_left"), 0.05);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.03);
+  figures.final_com_error = run.metric("final_com_error_xy");
+  EXPECT_LE(figures.final_com_error, 0.03);
   EXPECT_EQ(run.metric("measurement_rejections"), 0.0);
   EXPECT_EQ(run.metric("qp_failures"), 0.0);
   const RunLog log = run.log();
-  EXPECT_LE(worstSpeedRatio(log, robot_file), 1.0);
+  figures.worst_speed_ratio = worstSpeedRatio(log, robot_file);
+  EXPECT_LE(figures.worst_speed_ratio, 1.0);
   // Quadruple-support holds: every tick with all four contacts registered, past the first
   // 0.3 s of the hold (the ratios are interpolated through it; the F/T signal settles): the
   // palm's measured vertical ratio, averaged over each hold, within 0.05 of σ_z.
@@ -81,6 +94,7 @@ void expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file
       }
       if (n > 0) {
         EXPECT_LE(std::abs(error / n), 0.05) << palm << " in the hold from t = " << t[i] << " s";
+        figures.worst_palm_error = std::max(figures.worst_palm_error, std::abs(error / n));
       }
     }
     ++holds;
@@ -108,13 +122,21 @@ void expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file
       worst = std::max(worst, std::hypot(x[k] - x[start], y[k] - y[start]));
     }
     EXPECT_LE(worst, 0.01) << c << " slips";
+    figures.worst_slip = std::max(figures.worst_slip, worst);
   }
+  return figures;
 }
 
 TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   const ScenarioRun run = runScenario(kWalk, "multi_contact_walk");
-  expectTheWalkSucceeds(run);
-  RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+  const WalkFigures f = expectTheWalkSucceeds(run);
+  std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
+              f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
+  // The README's figures (measured 4.3 mm, 0.016, 0.39, 2.2 mm), near their values.
+  EXPECT_LE(f.final_com_error, 0.008);
+  EXPECT_LE(f.worst_palm_error, 0.022);
+  EXPECT_LE(f.worst_speed_ratio, 0.5);
+  EXPECT_LE(f.worst_slip, 0.0035);
 }
 
 // Issue 11.6, the paper's ablation: the same walk with the original admittance of eq. 42 (no
