@@ -12,6 +12,13 @@ namespace {
 
 constexpr int kCylinderSides = 64;
 
+/// Widens `out` to reach `s` along the direction, owned by `body`.
+void extend(SlabExtent& out, double s, BodyIndex body) {
+  if (out.empty || s < out.min) out.min = s, out.min_body = body;
+  if (out.empty || s > out.max) out.max = s, out.max_body = body;
+  out.empty = false;
+}
+
 /// Extends `out` by the part of the convex polytope (vertices `v`, edges `edges`) inside the slab:
 /// its extreme points along d are vertices inside the slab or edge crossings of the slab planes.
 template <std::size_t NV, std::size_t NE>
@@ -22,12 +29,7 @@ void addPolytope(const std::array<Eigen::Vector3d, NV>& v,
                  const Eigen::Vector3d& d,
                  BodyIndex body,
                  SlabExtent& out) {
-  auto add = [&](const Eigen::Vector3d& p) {
-    const double s = d.dot(p);
-    if (out.empty || s < out.min) out.min = s, out.min_body = body;
-    if (out.empty || s > out.max) out.max = s, out.max_body = body;
-    out.empty = false;
-  };
+  auto add = [&](const Eigen::Vector3d& p) { extend(out, d.dot(p), body); };
   for (const auto& p : v)
     if (p.z() >= z_min && p.z() <= z_max) add(p);
   for (const auto& [a, b] : edges) {
@@ -101,12 +103,7 @@ void addPointHull(const Transform& X,
   std::vector<Eigen::Vector3d> v;
   v.reserve(points.size());
   for (const Eigen::Vector3d& p : points) v.push_back(X.apply(p));
-  auto add = [&](const Eigen::Vector3d& p) {
-    const double s = d.dot(p);
-    if (out.empty || s < out.min) out.min = s, out.min_body = body;
-    if (out.empty || s > out.max) out.max = s, out.max_body = body;
-    out.empty = false;
-  };
+  auto add = [&](const Eigen::Vector3d& p) { extend(out, d.dot(p), body); };
   for (const auto& p : v)
     if (p.z() >= z_min && p.z() <= z_max) add(p);
   for (const double h : {z_min, z_max}) {
@@ -131,9 +128,8 @@ void addSphere(const Eigen::Vector3d& c,
   const double dz = c.z() < z_min ? z_min - c.z() : (c.z() > z_max ? c.z() - z_max : 0.0);
   if (dz > radius) return;
   const double r = std::sqrt(radius * radius - dz * dz), s = d.dot(c);
-  if (out.empty || s - r < out.min) out.min = s - r, out.min_body = body;
-  if (out.empty || s + r > out.max) out.max = s + r, out.max_body = body;
-  out.empty = false;
+  extend(out, s - r, body);
+  extend(out, s + r, body);
 }
 
 }  // namespace

@@ -215,44 +215,29 @@ TEST(TickNoAlloc, TheSafeCommandPaths) {
   infeasible.self_collision.influence_distance = 20.0;
   infeasible.self_collision.safety_distance = 10.0;
   infeasible.self_collision.damping = 1e6;
-  auto failing = setup.controller(infeasible);
-  RigidContactPlant plant2(setup.model, setup.robot, setup.q0, {"left_sole", "right_sole"});
-  plant2.measure(m);
-  failing->start(m);
-  for (int i = 0; i < 20; ++i) {  // warm-up of the failure path
+  // 20 warm-up ticks, then 200 counted, each of which must end in `expected`.
+  auto countFailingTicks = [&](const ControllerParams& p, SafetyReason expected) {
+    auto c2 = setup.controller(p);
+    RigidContactPlant plant2(setup.model, setup.robot, setup.q0, {"left_sole", "right_sole"});
     plant2.measure(m);
-    failing->update(m, out);
-    plant2.step(out.joint_torques, 1e-3);
-  }
-  for (int i = 0; i < 200; ++i) {
-    plant2.measure(m);
-    AllocationCounter count;
-    const TickStatus st = failing->update(m, out);
-    allocations += count.allocations();
-    EXPECT_EQ(st.safety, SafetyReason::kQpFailed);
-    plant2.step(out.joint_torques, 1e-3);
-  }
+    c2->start(m);
+    for (int i = 0; i < 220; ++i) {
+      plant2.measure(m);
+      AllocationCounter count;
+      const TickStatus st = c2->update(m, out);
+      if (i >= 20) {
+        allocations += count.allocations();
+        EXPECT_EQ(st.safety, expected) << toString(expected) << ", tick " << i;
+      }
+      plant2.step(out.joint_torques, 1e-3);
+    }
+  };
+  countFailingTicks(infeasible, SafetyReason::kQpFailed);
   // A budget that runs out (1 ns, checked before each active-set change past the first: the
   // infeasible QP above needs several): the time-limit path, whatever the machine's speed.
   ControllerParams budgeted = infeasible;
   budgeted.qp.settings.time_limit_us = 1e-3;
-  auto over_budget = setup.controller(budgeted);
-  RigidContactPlant plant3(setup.model, setup.robot, setup.q0, {"left_sole", "right_sole"});
-  plant3.measure(m);
-  over_budget->start(m);
-  for (int i = 0; i < 20; ++i) {
-    plant3.measure(m);
-    over_budget->update(m, out);
-    plant3.step(out.joint_torques, 1e-3);
-  }
-  for (int i = 0; i < 200; ++i) {
-    plant3.measure(m);
-    AllocationCounter count;
-    const TickStatus st = over_budget->update(m, out);
-    allocations += count.allocations();
-    EXPECT_EQ(st.safety, SafetyReason::kQpTimeLimit);
-    plant3.step(out.joint_torques, 1e-3);
-  }
+  countFailingTicks(budgeted, SafetyReason::kQpTimeLimit);
   EXPECT_EQ(allocations, 0u);
 }
 
