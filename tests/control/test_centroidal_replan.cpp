@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "walk_plan_fixture.hpp"
 #include <gtest/gtest.h>
 
 #include "mcid/config/paths.hpp"
@@ -28,25 +29,8 @@ struct Tick {
   CentroidalState ref, plan;
 };
 
-class CentroidalReplanTest : public ::testing::Test {
+class CentroidalReplanTest : public WalkPlanTest {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new Model(buildModelFromUrdf(config::defaultUrdfPath()));
-    plan_ = new ContactPlan(
-        config::loadContactPlan(config::dataRoot() + "/config/plans/bipedal_walk.yaml"));
-    centroidal_ = new CentroidalReference(optimizeComTrajectory(*plan_));
-  }
-  static void TearDownTestSuite() {
-    delete centroidal_;
-    delete plan_;
-    delete model_;
-  }
-  ContactSet contacts() const {
-    const std::vector<Eigen::Vector2d> sole{{0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}};
-    return ContactSet(*model_,
-                      {{"left_sole", model_->frameIndex("left_sole_link"), sole, 0.7, 0, 0},
-                       {"right_sole", model_->frameIndex("right_sole_link"), sole, 0.7, 1, 0}});
-  }
   /// `seconds` of wall time; the left foot reports contact on time, the right foot (step 1
   /// swings it from 2.0 to 2.7 s of plan time) by `right_touch(wall, on_time)`.
   template <class Touch>
@@ -71,13 +55,7 @@ class CentroidalReplanTest : public ::testing::Test {
     }
     return ticks;
   }
-  static Model* model_;
-  static ContactPlan* plan_;
-  static CentroidalReference* centroidal_;
 };
-Model* CentroidalReplanTest::model_ = nullptr;
-ContactPlan* CentroidalReplanTest::plan_ = nullptr;
-CentroidalReference* CentroidalReplanTest::centroidal_ = nullptr;
 
 /// The largest departures, over consecutive ticks, of the sampled reference from its own
 /// derivatives (trapezoidal finite differences), and of the DCM from c + ċ/ω.

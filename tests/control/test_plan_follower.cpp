@@ -1,6 +1,7 @@
 // The plan follower: contacts are registered and released with their activation ramps, targets
 // follow the placements and swings, and the F/T-based touchdown detection shifts the plan time
 // within ±0.2 s (section 5.1).
+#include "walk_plan_fixture.hpp"
 #include <gtest/gtest.h>
 
 #include "mcid/config/paths.hpp"
@@ -15,32 +16,7 @@
 namespace mcid::test {
 namespace {
 
-class PlanFollowerTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    model_ = new Model(buildModelFromUrdf(config::defaultUrdfPath()));
-    plan_ = new ContactPlan(
-        config::loadContactPlan(config::dataRoot() + "/config/plans/bipedal_walk.yaml"));
-    centroidal_ = new CentroidalReference(optimizeComTrajectory(*plan_));
-  }
-  static void TearDownTestSuite() {
-    delete centroidal_;
-    delete plan_;
-    delete model_;
-  }
-  ContactSet contacts() const {
-    const std::vector<Eigen::Vector2d> sole{{0.1, 0.05}, {-0.1, 0.05}, {-0.1, -0.05}, {0.1, -0.05}};
-    return ContactSet(*model_,
-                      {{"left_sole", model_->frameIndex("left_sole_link"), sole, 0.7, 0, 0},
-                       {"right_sole", model_->frameIndex("right_sole_link"), sole, 0.7, 1, 0}});
-  }
-  static Model* model_;
-  static ContactPlan* plan_;
-  static CentroidalReference* centroidal_;
-};
-Model* PlanFollowerTest::model_ = nullptr;
-ContactPlan* PlanFollowerTest::plan_ = nullptr;
-CentroidalReference* PlanFollowerTest::centroidal_ = nullptr;
+class PlanFollowerTest : public WalkPlanTest {};
 
 // Advances with the F/T flags of each contact following `touching(t)`.
 template <class Touching>
