@@ -151,6 +151,20 @@ TEST(CampaignCli, MergesSummariesIntoFallRatesWithWilsonIntervals) {
   EXPECT_EQ(first["seed"], 17);
   EXPECT_EQ(first["summary"]["fell"], true);
 
+  // A partial campaign does not claim its goal: 199 summaries, no fall so far.
+  {
+    const std::string partial = fresh("merge_partial");
+    for (int s = 1; s <= 199; ++s) fakeSummary(seedDir(partial, s), false, true);
+    const CliResult p = runMcid("campaign " + file + " --out " + partial + " --merge");
+    EXPECT_EQ(p.exit_code, 1) << p.out;
+    const std::string partial_report = readFile(partial + "/report.md");
+    EXPECT_EQ(partial_report.find("**met**"), std::string::npos) << partial_report;
+    EXPECT_NE(partial_report.find("**not decided** (0 of 199, 0.0 %; 1 of 200 runs without a "
+                                  "summary)"),
+              std::string::npos)
+        << partial_report;
+  }
+
   // Three falls miss the goal; a run without a summary is an error: exit 1 either way.
   fakeSummary(seedDir(out, 18), true, false);
   fakeSummary(seedDir(out, 19), true, false);

@@ -79,7 +79,10 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
                   kIdealPlant + " --set controller.params.qp.time_limit_fraction=0");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.012);  // README: 0.9 cm
+  // README: 2.1 cm, with eq. 13 anchored at touchdown as flat_walk.yaml runs it (0.8 cm with the
+  // paper's planned anchors, under which 80 N pushes felled 6 of 60 realistic walks:
+  // docs/campaigns.md, "The walk's falls after a push").
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);
   // The anti-windup (eq. 28) with s rescaled holds ε near 1 (docs/control.md: mean 1.09).
   EXPECT_GT(run.metric("antiwindup_fraction"), 0.5);
   EXPECT_LE(run.metric("antiwindup_epsilon_mean"), 1.2);
@@ -142,12 +145,15 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
 // the DCM balance no longer sees the hold's spurious error (ZMP modification 0.047 m at most,
 // against 0.140 m by default), but every landing is late and the plan-anchored estimate drifts:
 // final CoM 3.55 cm against 0.82 (README's known limits, docs/control.md). Ideal plant, no QP
-// budget, as WalksTheElevenStepsToThePlannedCoM.
+// budget, as WalksTheElevenStepsToThePlannedCoM; the paper's planned anchors of eq. 13, as it was
+// measured (flat_walk.yaml anchors at touchdown since docs/campaigns.md, "The walk's falls after
+// a push"; with the touchdown anchors and the re-plan the ZMP modification peaks at 0.097 m).
 TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmError) {
   const ScenarioRun run =
       runScenario("flat_walk.yaml", "flat_walk_replan",
                   kIdealPlant +
                       " --set controller.params.qp.time_limit_fraction=0"
+                      " --set controller.params.estimator.anchor=planned"
                       " --set controller.params.transitions.centroidal_replan.enabled=true");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
@@ -159,12 +165,14 @@ TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmE
 
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
 // bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk,
-// against 1.09 and 0.8 cm with s rescaled (the default).
+// against 1.09 and 0.8 cm with s rescaled (the default). With the paper's planned anchors of
+// eq. 13 too, as it was measured (flat_walk.yaml anchors at touchdown since docs/campaigns.md,
+// "The walk's falls after a push"; with the touchdown anchors it ends 2.3 cm off).
 TEST(AntiWindupSlow, ThePapersScalingAloneWindsUpOnTheWalk) {
-  const ScenarioRun run =
-      runScenario("flat_walk.yaml", "flat_walk_paper_antiwindup",
-                  "--set controller.params.anti_windup.rescale_velocity_error=false " +
-                      kIdealPlant);  // as docs/control.md measured it
+  const ScenarioRun run = runScenario("flat_walk.yaml", "flat_walk_paper_antiwindup",
+                                      "--set controller.params.anti_windup.rescale_velocity_error="
+                                      "false --set controller.params.estimator.anchor=planned " +
+                                          kIdealPlant);  // as docs/control.md measured it
   // It walks to the end but may miss the scenario's 5 cm CoM criterion (exit status 1).
   ASSERT_FALSE(run.summary.is_null()) << run.output;
   EXPECT_EQ(run.summary["fell"], false);

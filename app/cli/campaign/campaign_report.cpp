@@ -164,7 +164,7 @@ CampaignOutcome writeCampaignReport(const config::Campaign& campaign,
         "its scenario's criteria is counted apart. Every run is reproduced, with its log, by "
         "the `mcid run` command given for it.\n";
   for (const auto& study : campaign.studies) {
-    int runs_n = 0, falls = 0;
+    int runs_n = 0, falls = 0, missing = 0;
     md << "\n## " << study.name << "\n\nScenario `" << shown(study.scenario) << "`, "
        << study.seeds.size() << " seeds";
     for (const auto& p : study.pushes) md << "; push: " << describePushSpec(p);
@@ -178,14 +178,23 @@ CampaignOutcome writeCampaignReport(const config::Campaign& campaign,
          << c.missed << " | " << (c.runs - c.with_summary) << " |\n";
       runs_n += c.with_summary;
       falls += c.falls;
+      missing += c.runs - c.with_summary;
     }
     if (study.max_fall_rate >= 0.0) {
       const double rate = runs_n > 0 ? static_cast<double>(falls) / runs_n : 0.0;
       const bool met = runs_n > 0 && rate <= study.max_fall_rate;
+      // A partial campaign decides nothing unless its falls already exceed the goal counted
+      // over every run, as if each run still without a summary had finished.
+      const int total = runs_n + missing;
+      const bool decided = missing == 0 || static_cast<double>(falls) / total > study.max_fall_rate;
       md << "\nGoal: fall rate ≤ " << percent(study.max_fall_rate, 1) << " — **"
-         << (met ? "met" : "not met") << "** (" << falls << " of " << runs_n << ", "
-         << percent(rate) << ").\n";
-      if (!met)
+         << (!decided ? "not decided"
+             : met    ? "met"
+                      : "not met")
+         << "** (" << falls << " of " << runs_n << ", " << percent(rate);
+      if (missing > 0) md << "; " << missing << " of " << total << " runs without a summary";
+      md << ").\n";
+      if (decided && !met)
         outcome.goal_failures.push_back(study.name + ": " + std::to_string(falls) + " falls in " +
                                         std::to_string(runs_n) + " runs > " +
                                         percent(study.max_fall_rate, 1));
