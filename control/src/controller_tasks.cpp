@@ -29,7 +29,9 @@ std::vector<std::unique_ptr<Task>> makeControllerTasks(const Model& model,
     const ContactLinkParams& l = e.hand ? p.hands : p.feet;
     FrameTaskParams pose = l.pose;
     pose.weight = l.poseTaskWeight();  // scaled back to pose.weight off support (FrameTarget)
-    tasks.push_back(std::make_unique<FrameTask>(e.name + "_pose", model, e.slot, pose));
+    // The feet log their asked and planned accelerations (the swing diagnosis, issue 12.7); the
+    // hands do not, to keep the walk's full-rate log within issue 14.3's size.
+    tasks.push_back(std::make_unique<FrameTask>(e.name + "_pose", model, e.slot, pose, !e.hand));
   }
   for (int c = 0; c < contacts.size(); ++c)
     tasks.push_back(std::make_unique<AdmittanceTask>(contacts, c, model.nv(), link(c).admittance));

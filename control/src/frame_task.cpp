@@ -1,6 +1,8 @@
 #include "mcid/control/frame_task.hpp"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -16,10 +18,15 @@ Eigen::Vector3d orientationError(const Eigen::Matrix3d& R_desired, const Eigen::
   return aa.angle() * aa.axis();
 }
 
-FrameTask::FrameTask(std::string name, const Model& model, int slot, const FrameTaskParams& params)
+FrameTask::FrameTask(std::string name,
+                     const Model& model,
+                     int slot,
+                     const FrameTaskParams& params,
+                     bool log_accelerations)
     : Task(std::move(name), TaskSpace::kAcceleration, 6, model.nv(), params.weight, params.mask),
       params_(params),
-      slot_(slot) {
+      slot_(slot),
+      log_accelerations_(log_accelerations) {
   MCID_THROW_UNLESS(slot >= 0, InputError, "frame task '", this->name(), "': bad frame slot");
 }
 
@@ -29,13 +36,26 @@ double FrameTask::compute(const TaskContext& c) {
   error_.head<3>() = target.pose.translation - fk.pose.translation;
   error_.tail<3>() = orientationError(target.pose.rotation, fk.pose.rotation);
   A() = fk.J;  // eq. 19
-  b() = params_.gains.kp * error_ + params_.gains.kd * (target.velocity - fk.velocity) +
-        target.acceleration - fk.Jdot_v;  // eqs. 17–18
+  acc_desired_ = params_.gains.kp * error_ + params_.gains.kd * (target.velocity - fk.velocity) +
+                 target.acceleration;  // eqs. 17–18
+  b() = acc_desired_ - fk.Jdot_v;
   return std::clamp(target.activity, 0.0, 1.0);
 }
 
 void FrameTask::registerLogSignals(LogRegistry& registry) {
-  registry.addVector(name() + "_err", error_.data(), 6, {"x", "y", "z", "rx", "ry", "rz"});
+  const std::vector<std::string> axes{"x", "y", "z", "rx", "ry", "rz"};
+  registry.addVector(name() + "_err", error_.data(), 6, axes);
+  if (!log_accelerations_) return;
+  registry.addVector(name() + "_acc_des", acc_desired_.data(), 6, axes);
+  registry.addVector(name() + "_acc_qp", acc_planned_.data(), 6, axes);
+}
+
+void FrameTask::recordResidual(const Eigen::VectorXd* residual) {
+  if (!log_accelerations_) return;
+  if (residual == nullptr)
+    acc_planned_.setZero();
+  else
+    acc_planned_ = residual->head<6>() + acc_desired_;  // J α̇ + J̇α = (A x − b) + (b + J̇α)
 }
 
 }  // namespace mcid

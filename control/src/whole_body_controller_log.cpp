@@ -15,7 +15,10 @@ void WholeBodyController::Impl::logTaskResiduals(bool solved) {
     const Task& t = *tasks[i];
     double& out = log_task_residual[static_cast<Eigen::Index>(i)];
     out = 0.0;
-    if (!solved || !t.active()) continue;
+    if (!solved || !t.active()) {
+      tasks[i]->recordResidual(nullptr);
+      continue;
+    }
     const TaskBlock& b = t.block();
     auto r = task_residual_scratch.head(b.A.rows());
     if (t.space() == TaskSpace::kAcceleration)
@@ -27,6 +30,7 @@ void WholeBodyController::Impl::logTaskResiduals(bool solved) {
     for (Eigen::Index k = 0; k < r.size(); ++k)
       if (b.weights[k] > 0.0) sum += r[k] * r[k];
     out = std::sqrt(sum);
+    tasks[i]->recordResidual(&task_residual_scratch);
   }
 }
 

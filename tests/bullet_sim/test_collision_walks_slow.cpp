@@ -239,5 +239,35 @@ TEST(CollisionWalksSlow, WithoutTheAntiWindupTheUnevenWalkFallsAtLowGainAndMisse
   EXPECT_LT(high.metric("final_com_error_xy"), 0.10);
 }
 
+// Section 5.3.1 on the flat floor (docs/control.md, "The anti-windup ablation"), the outcome
+// table's rows: with flat_walk.yaml's swing-foot fix (issue 12.7) the walk without the
+// anti-windup finishes at both gains, 1.3 cm from the plan at λ = 2 (the paper's became
+// unstable) and 1.7 cm at λ = 0.2 (the paper's only success without it); before the fix λ = 0.2
+// missed the 5 cm criterion (7.6 cm).
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheFlatWalkFinishesAtBothGains) {
+  const ScenarioRun low = runWithoutAntiWindup("flat_walk", "0.2");
+  ASSERT_FALSE(low.summary.is_null()) << low.output;
+  EXPECT_EQ(low.summary["success"], true) << low.output;
+  EXPECT_LT(low.metric("final_com_error_xy"), 0.025);  // 1.7 cm measured
+  const ScenarioRun high = runWithoutAntiWindup("flat_walk", "2.0");
+  ASSERT_FALSE(high.summary.is_null()) << high.output;
+  EXPECT_EQ(high.summary["success"], true) << high.output;
+  EXPECT_LT(high.metric("final_com_error_xy"), 0.02);  // 1.3 cm measured
+}
+
+// Section 5.3.1 on the uneven floor through the entrance: without the anti-windup the walk falls
+// at both gains, as the paper's did (measured: 8.4 s at λ = 2, 12.2 s at λ = 0.2); with it, it
+// succeeds (EntranceWalkFinishesWhileTheUpperArmsHitThePosts).
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheEntranceWalkFallsAtBothGains) {
+  const ScenarioRun high = runWithoutAntiWindup("entrance_walk", "2.0");
+  ASSERT_FALSE(high.summary.is_null()) << high.output;
+  EXPECT_EQ(high.summary["fell"], true);
+  EXPECT_LT(high.summary["fall_time"].get<double>(), 11.0);  // 8.4 s measured
+  const ScenarioRun low = runWithoutAntiWindup("entrance_walk", "0.2");
+  ASSERT_FALSE(low.summary.is_null()) << low.output;
+  EXPECT_EQ(low.summary["fell"], true);
+  EXPECT_GT(low.summary["fall_time"].get<double>(), 10.0);  // 12.2 s measured
+}
+
 }  // namespace
 }  // namespace mcid::test

@@ -106,7 +106,9 @@ TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
   EXPECT_GT(ticks, 17000);
   EXPECT_EQ(switches, 22);  // 11 steps: a release and a registration each
   EXPECT_GT(swinging, 11 * 600);
-  EXPECT_GT(held, 50);
+  // Holds of the plan clock (late landings): 33 ticks since flat_walk.yaml's swing-foot fix
+  // (issue 12.7) lands the feet on time (hundreds before).
+  EXPECT_GT(held, 20);
   EXPECT_GT(caught_up, 50);
   EXPECT_EQ(not_ok, 0);
 }

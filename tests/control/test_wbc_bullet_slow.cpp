@@ -28,6 +28,45 @@ std::vector<std::pair<std::string, ScenarioRun>> pushedRuns(const std::string& f
   return runs;
 }
 
+/// Swing-foot tracking of a walk (issue 12.7), from the log: per swing of a sole (its contact
+/// disabled until it is enabled again), the largest |planned − estimated| position of the sole,
+/// and at its touchdown (the first tick, 50 ticks or more into the swing, with ≥ 50 N measured)
+/// the pitch error of the sole's pose task (planned − estimated).
+struct SwingTracking {
+  int swings = 0;
+  double max_trail = 0.0;                  ///< m
+  double max_touchdown_pitch_error = 0.0;  ///< rad
+};
+SwingTracking swingTracking(const RunLog& log) {
+  SwingTracking out;
+  for (const std::string foot : {"left_sole", "right_sole"}) {
+    const auto& enabled = log[foot + "_enabled"];
+    const auto& fz = log[foot + "_wrench_meas_fz"];
+    const auto& pitch_error = log[foot + "_pose_err_ry"];
+    const std::vector<double>* des[3] = {&log[foot + "_pos_des_x"], &log[foot + "_pos_des_y"],
+                                         &log[foot + "_pos_des_z"]};
+    const std::vector<double>* est[3] = {&log[foot + "_pos_est_x"], &log[foot + "_pos_est_y"],
+                                         &log[foot + "_pos_est_z"]};
+    for (std::size_t i = 1; i < log.rows(); ++i) {
+      if (!(enabled[i - 1] > 0.5 && enabled[i] < 0.5)) continue;  // a release
+      std::size_t j = i;
+      for (; j < log.rows() && enabled[j] < 0.5; ++j) {
+        double e2 = 0.0;
+        for (int a = 0; a < 3; ++a) e2 += std::pow((*des[a])[j] - (*est[a])[j], 2);
+        out.max_trail = std::max(out.max_trail, std::sqrt(e2));
+      }
+      std::size_t k = i + 50;
+      while (k < log.rows() && fz[k] < 50.0) ++k;
+      if (j == log.rows() || k == log.rows()) continue;
+      ++out.swings;
+      out.max_touchdown_pitch_error =
+          std::max(out.max_touchdown_pitch_error, std::abs(pitch_error[k]));
+      i = j;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST(WbcBulletSlow, StandsTwentySeconds) {
@@ -67,10 +106,11 @@ TEST(WbcBulletSlow, ShiftsTheWeightByTheRatios) {
 
 TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   // Ideal plant: the README's figures are measured so; with realistic sensing, latency and model
-  // error (seed 1) the walk finishes 3.1 cm from the planned CoM; its torque steps of up to
-  // 22 N·m come at the soles' toe slap 0.17-0.19 s after each registration, not at the
-  // transitions (docs/bullet_sim.md, app/plots/landing_torque_steps.py; on this ideal plant they
-  // reach 57 N·m). The QP's wall-clock budget off: under a loaded ctest (load
+  // error (seed 1) see WithRealisticSensingTheSwingFootTracksItsPlan. Before the swing-foot fix
+  // of flat_walk.yaml (issue 12.7) the soles landed 2-3 cm high and pitched 9-12°, and the toe
+  // slap 0.17-0.19 s after each registration stepped the torques by up to 22 N·m
+  // (docs/bullet_sim.md, app/plots/landing_torque_steps.py). The QP's wall-clock budget off:
+  // under a loaded ctest (load
   // 14 on 2 cores) 6 solves met it, their safe commands stepped the torques by up to 24 N·m and
   // the walk ended 1.5 cm off even with the ideal plant; the budget is tested by
   // QpBudgetClosedLoop.
@@ -79,13 +119,24 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
                   kIdealPlant + " --set controller.params.qp.time_limit_fraction=0");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.012);  // README: 0.9 cm
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.02);  // README: 1.6 cm
   // The anti-windup (eq. 28) with s rescaled holds ε near 1 (docs/control.md: mean 1.09).
   EXPECT_GT(run.metric("antiwindup_fraction"), 0.5);
   EXPECT_LE(run.metric("antiwindup_epsilon_mean"), 1.2);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+  // Issue 12.7 (README, docs/control.md "Swing-foot tracking on the flat walk"): the swing foot
+  // trails its plan by 1.0-1.1 cm (3.1-3.8 cm with the preset alone) and lands within 0.023 rad
+  // of its planned pitch (0.2-0.3 rad off with the preset alone).
+  const RunLog swing_log = run.log();
+  const SwingTracking tracking = swingTracking(swing_log);
+  EXPECT_EQ(tracking.swings, 11);
+  EXPECT_LE(tracking.max_trail, 0.012);
+  EXPECT_LE(tracking.max_touchdown_pitch_error, 0.035);
+  RecordProperty("swing_trail_max", ::testing::PrintToString(tracking.max_trail));
+  RecordProperty("touchdown_pitch_error_max",
+                 ::testing::PrintToString(tracking.max_touchdown_pitch_error));
   // Issue 14.3: the full-rate log of the 18 s walk (HDF5, float32 signals) stays within 25 MB.
   EXPECT_LE(std::filesystem::file_size(run.dir + "/log.h5"), 25'000'000u);
   RecordProperty("log_bytes",
@@ -96,7 +147,7 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
   // by at most 5 N·m, or by no more than realistic sensing moves them every tick anyway (the
   // 99th percentile of the largest per-tick change away from the transitions: encoder-derived
   // velocities and F/T and IMU noise reach ~8 N·m, against 3 N·m with ideal sensors).
-  const RunLog log = run.log();
+  const RunLog& log = swing_log;
   std::vector<const std::vector<double>*> torques;
   for (const auto& name : log.names)
     if (name.rfind("tau_", 0) == 0 && name.rfind("tau_friction_", 0) != 0)
@@ -121,28 +172,59 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
                    background.end());
   const double torque_step = std::max(5.0, background[background.size() * 99 / 100]);
   RecordProperty("per_tick_torque_change_p99", ::testing::PrintToString(torque_step));
-  int transitions = 0;
+  // The sole's impact on the floor is the plant's, not the QP's: since the swing foot lands on
+  // time (issue 12.7) it can fall within a tick of the plan's registration (measured: the true
+  // normal force jumps 0 → 121 N one tick before it, and the stance ankle's torque follows by
+  // 7 N·m). Those ticks are left out of the torque check, and counted.
+  int transitions = 0, impacts = 0;
   for (const std::string contact : {"left_sole", "right_sole"}) {
     const auto& enabled = log[contact + "_enabled"];
     const auto& force = log[contact + "_wrench_ref_fz"];
+    const auto& true_force = log["true_" + contact + "_fz"];
     for (std::size_t i = 2; i + 2 < log.rows(); ++i) {
       if (enabled[i] == enabled[i - 1]) continue;
       ++transitions;
       for (std::size_t k = i - 1; k <= i + 1; ++k) {
         EXPECT_LE(std::abs(force[k] - force[k - 1]), 10.0) << contact << " at tick " << i;
+        if (true_force[k] - true_force[k - 1] > 50.0) {
+          ++impacts;
+          continue;
+        }
         for (const auto* tau : torques)
           EXPECT_LE(std::abs((*tau)[k] - (*tau)[k - 1]), torque_step) << contact;
       }
     }
   }
   EXPECT_EQ(transitions, 22);  // 11 steps: a release and a registration each
+  EXPECT_LE(impacts, 11);
+  RecordProperty("impacts_at_registrations", ::testing::PrintToString(impacts));
+}
+
+// Issue 12.7 with `mcid run`'s default, realistic sensing (seed 1): the swing foot trails its plan
+// by 0.8-1.0 cm and lands within 0.023 rad of its planned pitch, 1.7-3.4 mm above the floor when
+// the plan registers it; the torque steps after the registrations are 7-13 N·m (median 8.8),
+// where the toe slap gave 8-22 N·m (median 19.8) before the fix (docs/control.md).
+TEST(WbcBulletSlow, WithRealisticSensingTheSwingFootTracksItsPlan) {
+  const ScenarioRun run = runScenario("flat_walk.yaml", "flat_walk_realistic",
+                                      "--set controller.params.qp.time_limit_fraction=0");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);  // 1.6 cm
+  const SwingTracking tracking = swingTracking(run.log());
+  EXPECT_EQ(tracking.swings, 11);
+  EXPECT_LE(tracking.max_trail, 0.011);
+  EXPECT_LE(tracking.max_touchdown_pitch_error, 0.035);
+  RecordProperty("swing_trail_max", ::testing::PrintToString(tracking.max_trail));
+  RecordProperty("touchdown_pitch_error_max",
+                 ::testing::PrintToString(tracking.max_touchdown_pitch_error));
 }
 
 // Issue 10.5: with the centroidal reference re-planned for the plan clock the walk finishes and
-// the DCM balance no longer sees the hold's spurious error (ZMP modification 0.047 m at most,
-// against 0.140 m by default), but every landing is late and the plan-anchored estimate drifts:
-// final CoM 3.55 cm against 0.82 (README's known limits, docs/control.md). Ideal plant, no QP
-// budget, as WalksTheElevenStepsToThePlannedCoM.
+// the DCM balance no longer sees the hold's spurious error (ZMP modification 0.069 m at most,
+// against 0.090 m by default), and the walk ends 1.85 cm from the planned CoM (1.6 cm by
+// default). Before flat_walk.yaml's swing-foot fix (issue 12.7) the landings were late and the
+// figures were 0.047 m against 0.140 m, and 3.55 cm against 0.82 cm (docs/control.md). Ideal
+// plant, no QP budget, as WalksTheElevenStepsToThePlannedCoM.
 TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmError) {
   const ScenarioRun run =
       runScenario("flat_walk.yaml", "flat_walk_replan",
@@ -152,14 +234,16 @@ TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmE
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("max_zmp_modification"), 0.06);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.04);
+  EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
-// bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk,
-// against 1.09 and 0.8 cm with s rescaled (the default).
+// bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk
+// with the preset's ω̇_B,max (the paper's 5 deg/s²), against 1.09 and 0.8 cm with s rescaled.
+// flat_walk.yaml's 25 deg/s² (issue 12.7) bounds the base rows less: mean ε 19 and 3.3 cm,
+// against 1.01 and 1.6 cm with s rescaled.
 TEST(AntiWindupSlow, ThePapersScalingAloneWindsUpOnTheWalk) {
   const ScenarioRun run =
       runScenario("flat_walk.yaml", "flat_walk_paper_antiwindup",
@@ -169,8 +253,8 @@ TEST(AntiWindupSlow, ThePapersScalingAloneWindsUpOnTheWalk) {
   ASSERT_FALSE(run.summary.is_null()) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_GT(run.metric("antiwindup_epsilon_mean"), 50.0);
-  EXPECT_GT(run.metric("final_com_error_xy"), 0.03);
+  EXPECT_GT(run.metric("antiwindup_epsilon_mean"), 10.0);
+  EXPECT_GT(run.metric("final_com_error_xy"), 0.025);
 }
 
 TEST(WbcBulletSlow, WalksThroughASidewaysPushMidWalk) {

@@ -69,6 +69,10 @@ class Task {
   virtual void reset() {}
   /// Registers the task's own signals (e.g. its error) for the log, once.
   virtual void registerLogSignals(LogRegistry& /*registry*/) {}
+  /// After every tick: A x − b of this task's rows at the solution (the first rows() entries), or
+  /// nullptr while the task is inactive or the QP unsolved; for tasks that log what the QP made
+  /// of their reference.
+  virtual void recordResidual(const Eigen::VectorXd* /*residual*/) {}
 
  protected:
   /// Writes A() and b() from the context; returns the activity in [0, 1].
