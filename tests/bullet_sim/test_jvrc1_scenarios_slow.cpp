@@ -49,7 +49,7 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsToThePlannedCoM) {
   const ScenarioRun run = runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.03);  // README: 2.4 cm (criterion 5 cm)
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.009);  // README: 0.6 cm (criterion 5 cm)
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
@@ -96,16 +96,23 @@ TEST(Jvrc1ScenariosSlow, WithRealisticSensingStandsAndHoldsTheQuadrupleStance) {
   EXPECT_LE(stance.metric("final_com_error_xy"), 0.0045);  // 3.8 mm (ideal 3.0 mm)
 }
 
-// OPEN: with realistic sensing, latency and model error the JVRC-1 walk falls (seed 1: at 9.25 s,
-// tilted 25°). It finishes with the sensing ideal (final CoM 3.0 cm) or with the model error 0
-// (3.1 cm); latency 0 alone does not save it (falls at 8.9 s). docs/your_robot.md, "Realistic
-// sensing on JVRC-1", has the measurements; enable this test when the walk absorbs both.
-TEST(Jvrc1ScenariosSlow, DISABLED_WalksTheElevenStepsWithRealisticSensing) {
+// With realistic sensing, latency and model error (the robot configuration's default), anchored
+// at touchdown (the scenario's eq. 13 anchor; with the plan's anchors seed 1 falls at 9.25 s):
+// docs/your_robot.md, "Realistic sensing on JVRC-1", seeds 1-6 all finish at 0.1-2.2 cm.
+TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsWithRealisticSensing) {
   const ScenarioRun run =
       runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real", kRealisticSeedOne);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.05);  // the scenario's criterion
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.008);  // README: 0.46 cm (criterion 5 cm)
+  for (const int seed : {2, 3}) {
+    const ScenarioRun other =
+        runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real_seed" + std::to_string(seed),
+                    kRealisticSeedOne + " --set seed=" + std::to_string(seed));
+    ASSERT_EQ(other.exit_code, 0) << seed << ": " << other.output;
+    EXPECT_LE(other.metric("final_com_error_xy"), 0.03) << seed;  // 2.2 and 0.13 cm
+  }
 }
 
 }  // namespace

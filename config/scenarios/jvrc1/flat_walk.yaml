@@ -11,6 +11,13 @@ controller:
   type: wbc
   preset: ../../controllers/jvrc1/bipedal.yaml   # Table 2 with 3 changes for JVRC-1
   plan: ../../plans/jvrc1/bipedal_walk.yaml
+  params:
+    # Eq. 13 anchors the base on the soles' horizontal positions at touchdown, not on the plan's,
+    # as TALOS's scaffold, entrance and uneven walks do. JVRC-1's swing foot lands late and 2-4 cm
+    # off its plan at every step (the plan clock holds at each landing); with the plan's anchors
+    # each landing moves the base estimate by as much, 3 cm by the end of the walk, and under
+    # realistic sensing seed 1 falls at 9.25 s (docs/your_robot.md, "Realistic sensing on JVRC-1").
+    estimator: {anchor: touchdown}
 duration: 18.0
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1
