@@ -7,7 +7,10 @@ part"), one column per `mcid run` output directory:
   |A x - b| (how far the QP's reference is from what the task asked) and the anti-windup factor
   epsilon of eq. 28 with the largest base-angular |u_c| over its bound;
 - OUT_estimator.png: the floating-base estimate's error (true - estimated base position, x and
-  y), the base yaw, and the unexpected contact force.
+  y), the base yaw, and the unexpected contact force;
+- OUT_dcm.png: the sideways DCM (planned, desired, estimated, and true: the simulator's CoM plus
+  its velocity over omega = sqrt(g / c_z,des)), the ZMP (planned, the DCM balance's reference,
+  measured), and the unexpected contact force.
 
 usage: /usr/bin/python3 app/plots/plot_diagnosis.py OUT DIR[=LABEL] DIR[=LABEL] ...
 """
@@ -86,6 +89,42 @@ def estimator_figure(rs, path):
     return path
 
 
+def true_dcm_y(c, gravity=9.81):
+    t = np.asarray(c["time"])
+    com = np.asarray(c["true_com_y"])
+    velocity = np.convolve(np.gradient(com, t), np.ones(11) / 11, "same")  # 10 ms mean
+    return com + velocity / np.sqrt(gravity / np.asarray(c["com_des_z"]))
+
+
+def dcm_figure(rs, path):
+    fig, axes = plt.subplots(3, len(rs), figsize=(5 * len(rs), 7), sharex="col", squeeze=False)
+    for j, (label, _, c) in enumerate(rs):
+        t = np.asarray(c["time"])
+        ax = axes[0, j]
+        ax.plot(t, c["dcm_plan_y"], "--", label="planned")
+        ax.plot(t, c["dcm_des_y"], label="desired")
+        ax.plot(t, c["dcm_est_y"], linewidth=0.7, label="estimated")
+        ax.plot(t, true_dcm_y(c), "k-", linewidth=0.5, label="true")
+        ax.set_ylabel("DCM y (m)")
+        ax.set_title(label, fontsize=9)
+        ax = axes[1, j]
+        ax.plot(t, c["zmp_plan_y"], "--", label="planned")
+        ax.plot(t, c["zmp_ref_y"], label="reference (DCM balance)")
+        ax.plot(t, c["zmp_est_y"], linewidth=0.6, label="measured")
+        ax.set_ylabel("ZMP y (m)")
+        axes[2, j].plot(t, c["unexpected_force"], linewidth=0.6)
+        axes[2, j].set_ylabel("unexpected |f| (N)")
+        axes[2, j].set_xlabel("time (s)")
+        for a in axes[:, j]:
+            shade_unexpected_contacts(a, c)
+    axes[0, 0].legend(loc="best", fontsize=7)
+    axes[1, 0].legend(loc="best", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__.strip(), file=sys.stderr)
@@ -93,6 +132,7 @@ def main(argv):
     rs = runs(argv[2:])
     print(swing_figure(rs, argv[1] + "_swing.png"))
     print(estimator_figure(rs, argv[1] + "_estimator.png"))
+    print(dcm_figure(rs, argv[1] + "_dcm.png"))
     return 0
 
 

@@ -63,6 +63,20 @@ TEST(CmdClearance, TheEntranceLeavesTalosThePapersClearanceAtItsUpperArms) {
   EXPECT_LT(paper["passages"][0]["clearance_per_side"].get<double>(), -0.07);
 }
 
+TEST(CmdClearance, JvrcOnesWorldsLeaveItThePapersClearances) {
+  // Sized from JVRC-1's mesh hulls as TALOS's from its boxes (docs/bullet_sim.md): its elbows at
+  // the guardrails, its shoulders (arms hanging) through the entrance.
+  const std::string jvrc1 = sourceRoot() + "/config/scenarios/jvrc1/";
+  const auto rails = clearance(jvrc1 + "scaffold_walk.yaml")["passages"][0];
+  EXPECT_NEAR(rails["robot"]["width"].get<double>(), 0.7053, 5e-4);
+  EXPECT_NEAR(rails["clearance_per_side"].get<double>(), 0.033, 1e-3);
+  EXPECT_EQ(rails["robot"]["left_link"], "L_ELBOW_P_S");
+  const auto door = clearance(jvrc1 + "entrance_walk.yaml")["passages"][0];
+  EXPECT_NEAR(door["robot"]["width"].get<double>(), 0.5950, 5e-4);
+  EXPECT_NEAR(door["clearance_per_side"].get<double>(), 0.025, 1e-3);
+  EXPECT_EQ(door["robot"]["left_link"], "L_SHOULDER_P_S");
+}
+
 TEST(CmdClearance, MeshCollidersCountAsThePlantsHulls) {
   // JVRC-1's colliders are meshes with ready convex hulls (config/robots/jvrc1.yaml): every one
   // counts, none is skipped, and the widest links at hip height are its thighs or hands.

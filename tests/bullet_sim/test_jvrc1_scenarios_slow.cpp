@@ -115,5 +115,34 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsWithRealisticSensing) {
   }
 }
 
+// The entrance walk (section 5.1 c) on JVRC-1, realistic sensing, seed 1: the tiles, and the
+// shoulders on the posts (docs/your_robot.md, "The collision walks on JVRC-1").
+TEST(Jvrc1ScenariosSlow, EntranceWalkFinishesWhileTheShouldersMeetThePosts) {
+  const ScenarioRun run =
+      runScenario("jvrc1/entrance_walk.yaml", "jvrc1_entrance_walk", kRealisticSeedOne);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.008);  // README: 0.44 cm (criterion 5 cm)
+  EXPECT_GE(run.metric("unexpected_contacts"), 3.0);   // 7 episodes on the posts, from 10.1 s
+  bool shoulder = false;
+  for (const auto& hit : run.summary["unexpected_contacts"])
+    shoulder |= hit["link"].get<std::string>().find("SHOULDER") != std::string::npos;
+  EXPECT_TRUE(shoulder);
+}
+
+// OPEN: inside the scaffold JVRC-1 falls at 4.6 s (ideal plant: 7.2 s). The left elbow meets the
+// left rail in the first weight transfer and holds the body back; the DCM balance saturates its
+// ZMP modification against that lag, and when the plan swings the body right the true DCM
+// overshoots to -0.22 m against the plan's -0.10 m, into the right rail (docs/your_robot.md).
+TEST(Jvrc1ScenariosSlow, DISABLED_ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
+  const ScenarioRun run =
+      runScenario("jvrc1/scaffold_walk.yaml", "jvrc1_scaffold_walk", kRealisticSeedOne);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.05);
+  EXPECT_GE(run.metric("unexpected_contacts"), 1.0);
+}
+
 }  // namespace
 }  // namespace mcid::test
