@@ -60,10 +60,24 @@ def swing_figure(rs, path, foot="right_sole"):
     axes[0, 0].legend(loc="best", fontsize=7)
     axes[1, 0].legend(loc="best", fontsize=7)
     axes[3, 0].legend(loc="best", fontsize=7)
+    return save(fig, path)
+
+
+def save(fig, path):
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
     return path
+
+
+def unexpected_force_panel(column, c):
+    """The column's last panel: the unexpected contact force; every panel shaded where a link
+    touches an obstacle."""
+    column[-1].plot(np.asarray(c["time"]), c["unexpected_force"], linewidth=0.6)
+    column[-1].set_ylabel("unexpected |f| (N)")
+    column[-1].set_xlabel("time (s)")
+    for a in column:
+        shade_unexpected_contacts(a, c)
 
 
 def estimator_figure(rs, path):
@@ -77,16 +91,9 @@ def estimator_figure(rs, path):
         ax.set_title(label, fontsize=9)
         axes[1, j].plot(t, yaw_deg(c))
         axes[1, j].set_ylabel("base yaw (deg)")
-        axes[2, j].plot(t, c["unexpected_force"], linewidth=0.6)
-        axes[2, j].set_ylabel("unexpected |f| (N)")
-        axes[2, j].set_xlabel("time (s)")
-        for a in axes[:, j]:
-            shade_unexpected_contacts(a, c)
+        unexpected_force_panel(axes[:, j], c)
     axes[0, 0].legend(loc="best", fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def true_dcm_y(c, gravity=9.81):
@@ -112,17 +119,10 @@ def dcm_figure(rs, path):
         ax.plot(t, c["zmp_ref_y"], label="reference (DCM balance)")
         ax.plot(t, c["zmp_est_y"], linewidth=0.6, label="measured")
         ax.set_ylabel("ZMP y (m)")
-        axes[2, j].plot(t, c["unexpected_force"], linewidth=0.6)
-        axes[2, j].set_ylabel("unexpected |f| (N)")
-        axes[2, j].set_xlabel("time (s)")
-        for a in axes[:, j]:
-            shade_unexpected_contacts(a, c)
+        unexpected_force_panel(axes[:, j], c)
     axes[0, 0].legend(loc="best", fontsize=7)
     axes[1, 0].legend(loc="best", fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def main(argv):

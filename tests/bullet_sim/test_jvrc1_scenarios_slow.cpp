@@ -83,6 +83,14 @@ TEST(Jvrc1ScenariosSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) 
 // drawn for seed 1; the QP's wall-clock budget off so that the machine's load does not enter.
 const std::string kRealisticSeedOne = "--set controller.params.qp.time_limit_fraction=0";
 
+/// The walk ran to its end: no fall, the plan finished, the final CoM within `max_com_error` (m).
+void expectWalkFinished(const ScenarioRun& run, double max_com_error, const std::string& what) {
+  ASSERT_EQ(run.exit_code, 0) << what << ": " << run.output;
+  EXPECT_EQ(run.summary["fell"], false) << what;
+  EXPECT_EQ(run.metric("plan_finished"), 1.0) << what;
+  EXPECT_LE(run.metric("final_com_error_xy"), max_com_error) << what;
+}
+
 TEST(Jvrc1ScenariosSlow, WithRealisticSensingStandsAndHoldsTheQuadrupleStance) {
   const ScenarioRun stand =
       runScenario("jvrc1/stand.yaml", "jvrc1_stand_real", "--duration 10 " + kRealisticSeedOne);
@@ -102,16 +110,12 @@ TEST(Jvrc1ScenariosSlow, WithRealisticSensingStandsAndHoldsTheQuadrupleStance) {
 TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsWithRealisticSensing) {
   const ScenarioRun run =
       runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real", kRealisticSeedOne);
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.008);  // README: 0.46 cm (criterion 5 cm)
+  expectWalkFinished(run, 0.008, "seed 1");  // README: 0.46 cm (criterion 5 cm)
   for (const int seed : {2, 3}) {
-    const ScenarioRun other =
-        runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real_seed" + std::to_string(seed),
-                    kRealisticSeedOne + " --set seed=" + std::to_string(seed));
-    ASSERT_EQ(other.exit_code, 0) << seed << ": " << other.output;
-    EXPECT_LE(other.metric("final_com_error_xy"), 0.03) << seed;  // 2.2 and 0.13 cm
+    const std::string s = std::to_string(seed);
+    expectWalkFinished(runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real_seed" + s,
+                                   kRealisticSeedOne + " --set seed=" + s),
+                       0.03, "seed " + s);  // 2.2 and 0.13 cm
   }
 }
 
@@ -120,11 +124,8 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsWithRealisticSensing) {
 TEST(Jvrc1ScenariosSlow, EntranceWalkFinishesWhileTheShouldersMeetThePosts) {
   const ScenarioRun run =
       runScenario("jvrc1/entrance_walk.yaml", "jvrc1_entrance_walk", kRealisticSeedOne);
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.008);  // README: 0.44 cm (criterion 5 cm)
-  EXPECT_GE(run.metric("unexpected_contacts"), 3.0);   // 7 episodes on the posts, from 10.1 s
+  expectWalkFinished(run, 0.008, "entrance");         // README: 0.44 cm (criterion 5 cm)
+  EXPECT_GE(run.metric("unexpected_contacts"), 3.0);  // 7 episodes on the posts, from 10.1 s
   bool shoulder = false;
   for (const auto& hit : run.summary["unexpected_contacts"])
     shoulder |= hit["link"].get<std::string>().find("SHOULDER") != std::string::npos;
@@ -138,9 +139,7 @@ TEST(Jvrc1ScenariosSlow, EntranceWalkFinishesWhileTheShouldersMeetThePosts) {
 TEST(Jvrc1ScenariosSlow, DISABLED_ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
   const ScenarioRun run =
       runScenario("jvrc1/scaffold_walk.yaml", "jvrc1_scaffold_walk", kRealisticSeedOne);
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.05);
+  expectWalkFinished(run, 0.05, "scaffold");
   EXPECT_GE(run.metric("unexpected_contacts"), 1.0);
 }
 
