@@ -26,9 +26,10 @@ TEST(Jvrc1ScenariosSlow, StandsTenSeconds) {
   RecordProperty("max_base_drift", ::testing::PrintToString(run.metric("max_base_drift")));
 }
 
-TEST(Jvrc1ScenariosSlow, SurvivesTwoHundredNewtonPushesAtTheWaist) {
-  // 0.1 s at t = 2 s, in the four directions (README: 200 N), 3 s to recover.
-  for (const std::string force : {"0,200,0", "0,-200,0", "200,0,0", "-200,0,0"}) {
+TEST(Jvrc1ScenariosSlow, SurvivesTheLargestSearchedPushesAtTheWaist) {
+  // 0.1 s at t = 2 s, 3 s to recover. README: 210 N sideways and 225 N forward and backward are
+  // the largest survived in 15 N steps (225 N sideways and 240 N forward or backward fall).
+  for (const std::string force : {"0,210,0", "0,-210,0", "225,0,0", "-225,0,0"}) {
     const ScenarioRun run =
         runScenario("jvrc1/stand.yaml", "jvrc1_push_" + force,
                     "--duration 5 --push base_link,2,0.1," + force + " " + kIdealPlant);
