@@ -45,8 +45,10 @@ const char* const kCfrUsage =
     "  --plan PLAN    the region of every phase of a contact plan (e.g. config/plans/), with the\n"
     "                 CoM trajectory optimised for the plan and its desired ZMP\n"
     "  --robot ROBOT  with --plan: per phase, the robot's posture by the stance IK (contacts at\n"
-    "                 their placements, CoM over the plan's), the torque-limited region there\n"
-    "                 and the planned CoM's margin in it, the joint torques at the plan's own\n"
+    "                 their placements, CoM over the plan's), the closed chain's CoM mobility\n"
+    "                 there (per axis: CoM speed per unit generalised speed holding the\n"
+    "                 contacts), the torque-limited region and the planned CoM's margin in it,\n"
+    "                 the joint torques at the plan's own\n"
     "                 wrenches and at the best wrenches keeping its vertical ratios\n"
     "  --limit-margin RAD  the stance IK keeps the joints this far inside their range (0)\n"
     "  --json         print JSON: {\"vertices\": [[x,y],...] (CCW), \"lps\", \"time_us\", "
@@ -198,6 +200,7 @@ Json robotFeasibilityJson(const Model& model,
                     {"joint_range_joint", model.jointNames()[p.joint_range_joint]},
                     {"com", {p.com.x(), p.com.y(), p.com.z()}},
                     {"com_margin", p.com_margin},
+                    {"com_mobility", {p.com_mobility.x(), p.com_mobility.y(), p.com_mobility.z()}},
                     {"planned_in_pyramids", p.planned_in_pyramids},
                     {"planned", ratiosJson(model, p.planned)},
                     {"best", ratiosJson(model, p.best)},
@@ -208,8 +211,8 @@ Json robotFeasibilityJson(const Model& model,
 
 void printRobotFeasibility(const Model& model, const std::vector<PhaseFeasibility>& phases) {
   std::cout << "per phase at the stance IK's posture (torque-limited region; worst |tau|/limit):\n"
-            << "phase   t_end  IK err   range margin (joint)        CoM margin  plan's wrenches"
-               " (joint)         best with its sigma_z (joint)\n";
+            << "phase   t_end  IK err   range margin (joint)        CoM margin  CoM mobility x/y/z"
+               "  plan's wrenches (joint)         best with its sigma_z (joint)\n";
   for (const PhaseFeasibility& p : phases) {
     auto name = [&](int j) { return j >= 0 ? model.jointNames()[j] : std::string("-"); };
     std::cout << std::setw(5) << p.phase << std::fixed << std::setprecision(2) << std::setw(8)
@@ -217,8 +220,10 @@ void printRobotFeasibility(const Model& model, const std::vector<PhaseFeasibilit
               << p.ik_error << std::fixed << std::setprecision(3) << std::setw(9)
               << p.joint_range_margin << " " << std::left << std::setw(18)
               << name(p.joint_range_joint) << std::right << std::setw(9) << p.com_margin
-              << std::setprecision(2) << std::setw(8) << p.planned.worst_ratio << " " << std::left
-              << std::setw(18) << name(p.planned.worst_joint) << std::right
+              << std::setw(8) << p.com_mobility.x() << std::setw(6) << p.com_mobility.y()
+              << std::setw(6) << p.com_mobility.z() << std::setprecision(2) << std::setw(8)
+              << p.planned.worst_ratio << " " << std::left << std::setw(18)
+              << name(p.planned.worst_joint) << std::right
               << (p.planned_in_pyramids ? "      " : " (out)");
     if (p.best.valid)
       std::cout << std::setw(8) << p.best.worst_ratio << " " << name(p.best.worst_joint);

@@ -11,8 +11,13 @@ directories of config/scenarios/multi_contact_walk_level.yaml:
   original of eq. 42): the right sole's and the right palm's vertical force, QP reference against
   measured (the paper's Figures 17 and 18), and the palms' vertical ratio, desired, QP reference
   and measured (Figures 19 and 20).
+- lean OUT.png DIR=LABEL ...: one column per run of a 45° plate walk (JVRC-1, docs/control.md,
+  "JVRC-1 on the 45° plates: the closed chain's CoM mobility"): the true CoM's x against the
+  plan's lean onto the hands; the sum over the contacts of the force along x, QP against
+  measured; each palm's rotation about its plate normal (true); each palm's vertical ratio,
+  desired against measured.
 
-usage: /usr/bin/python3 app/plots/plot_multi_contact.py diagnosis|forces OUT.png DIR[=LABEL] ...
+usage: /usr/bin/python3 app/plots/plot_multi_contact.py diagnosis|forces|lean OUT.png DIR[=LABEL] ...
 """
 import os
 import sys
@@ -93,12 +98,71 @@ def forces(rs, path):
     plt.close(fig)
 
 
+def rotation(roll, pitch, yaw):
+    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
+                              np.cos(yaw), np.sin(yaw))
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+def twist_about_normal(c, palm):
+    """The palm's rotation about its own normal since t = 0 (rad), from its true roll/pitch/yaw."""
+    angles = [np.asarray(c[f"true_{palm}_{a}"]) for a in ("roll", "pitch", "yaw")]
+    r0 = rotation(*(a[0] for a in angles))
+    out = np.empty(len(angles[0]))
+    for k in range(len(out)):
+        rel = r0.T @ rotation(*(a[k] for a in angles))
+        out[k] = np.arctan2(rel[1, 0], rel[0, 0])
+    return out
+
+
+def lean(rs, path):
+    fig, axes = plt.subplots(4, len(rs), figsize=(5.5 * len(rs), 10), sharex="col", squeeze=False)
+    for j, (label, _, c) in enumerate(rs):
+        t = np.asarray(c["time"])
+        ax = axes[0, j]
+        ax.plot(t, 100 * np.asarray(c["com_des_x"]), label="CoM x, plan")
+        ax.plot(t, 100 * np.asarray(c["true_com_x"]), label="CoM x, true")
+        ax.set_ylabel("cm")
+        ax.set_title(label)
+        ax = axes[1, j]
+        ref = sum(np.asarray(c[n + "_wrench_ref_fx"]) for n in CONTACTS)
+        meas = sum(np.asarray(c[n + "_wrench_meas_fx"]) for n in CONTACTS)
+        ax.plot(t, ref, label="Σ f_x, QP")
+        ax.plot(t, meas, label="Σ f_x, measured (m ẍ_G)", linewidth=0.8)
+        ax.set_ylabel("N")
+        ax = axes[2, j]
+        for n in ("left_palm", "right_palm"):
+            ax.plot(t, np.degrees(twist_about_normal(c, n)), label=n + " about its normal")
+        ax.set_ylabel("deg")
+        ax = axes[3, j]
+        for n in ("left_palm", "right_palm"):
+            on = np.asarray(c[n + "_enabled"]) > 0.5
+            ax.plot(t, np.where(on, c[n + "_ratio_des_z"], np.nan), label=n + " σ_z des")
+            ax.plot(t, np.where(on, c[n + "_ratio_meas_z"], np.nan), linewidth=0.8,
+                    label=n + " σ_z measured")
+        ax.set_ylim(-0.05, 0.45)
+        ax.set_ylabel("ratio z")
+        ax.set_xlabel("time (s)")
+        ax.set_xlim(0, min(t[-1], 12.0))
+    for ax in axes[:, 0]:
+        ax.legend(loc="best", fontsize=7)
+    fig.suptitle("JVRC-1 on the 45° plates: the lean onto the hands, the QP's net force, the palms")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+MODES = {"diagnosis": diagnosis, "forces": forces, "lean": lean}
+
+
 def main(argv):
-    if len(argv) < 4 or argv[1] not in ("diagnosis", "forces"):
+    if len(argv) < 4 or argv[1] not in MODES:
         print(__doc__.strip(), file=sys.stderr)
         return 2
     rs = labelled_runs(argv[3:])
-    (diagnosis if argv[1] == "diagnosis" else forces)(rs, argv[2])
+    MODES[argv[1]](rs, argv[2])
     print(argv[2])
     return 0
 

@@ -4,9 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/SVD>
+
 #include "mcid/core/errors.hpp"
+#include "mcid/model/com.hpp"
 #include "mcid/model/data.hpp"
 #include "mcid/model/dynamics.hpp"
+#include "mcid/model/jacobians.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/optimization/glpk_lp_solver.hpp"
 #include "mcid/planning/hold_plan.hpp"
@@ -50,6 +54,26 @@ JointLoad loadOf(const Model& model,
     }
   }
   return out;
+}
+
+// |e_aᵀ J_G N| per world axis a, N the null-space projector of the contacts' Jacobians at q.
+Eigen::Vector3d comMobility(const Model& model,
+                            Data& data,
+                            const Eigen::VectorXd& q,
+                            const std::vector<FrameIndex>& frames) {
+  forwardKinematics(model, data, q);
+  computeComJacobian(model, data);
+  const int nv = model.nv();
+  Eigen::MatrixXd Jc(6 * static_cast<Eigen::Index>(frames.size()), nv);
+  for (std::size_t l = 0; l < frames.size(); ++l)
+    frameJacobian(model, data, frames[l], Jc.middleRows(6 * static_cast<Eigen::Index>(l), 6));
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jc, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  int rank = 0;
+  while (rank < sv.size() && sv[rank] > 1e-9 * std::max(1.0, sv[0])) ++rank;
+  // N = V_0 V_0ᵀ with V_0 the right singular vectors of the zero singular values: |J N| = |J V_0|.
+  const Eigen::MatrixXd null_basis = svd.matrixV().rightCols(nv - rank);
+  return (data.J_com * null_basis).rowwise().norm();
 }
 
 // True if f lies in the pyramid |f·t_x| + |f·t_y| ≤ μ f·n (the span of the eq. 3 generators).
@@ -188,6 +212,9 @@ std::vector<PhaseFeasibility> analysePlanFeasibility(const Model& model,
       }
     }
     q = ik.q;
+    std::vector<FrameIndex> frames;
+    for (const auto& s : surfaces) frames.push_back(model.frameIndex(s.frame));
+    pf.com_mobility = comMobility(model, data, q, frames);
 
     // Regions at that posture, with and without the torque rows.
     PostureStanceOptions options;
@@ -208,8 +235,6 @@ std::vector<PhaseFeasibility> analysePlanFeasibility(const Model& model,
     }
 
     // Loads: the plan's wrenches σ ⊙ f_0 at the desired CoPs, and the best with its σ_z.
-    std::vector<FrameIndex> frames;
-    for (const auto& s : surfaces) frames.push_back(model.frameIndex(s.frame));
     const Eigen::MatrixXd map = contactTorqueMap(model, data, frames, stance.contacts);
     const Eigen::VectorXd g = data.g.tail(nj);
     const Eigen::Vector3d f0 =

@@ -177,9 +177,14 @@ TEST(MultiContactWalkSlow, DISABLED_WalksOnThe45DegreePlates) {
 }
 
 // The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback (OPEN, disabled until it
-// passes): falls at 11.6 s with rubber-padded plates (7.2 s without): the QP plans +44…+54 N of
-// net forward force to lean the CoM onto the hands that the closed chain does not realise
-// (measured ≈ 0), and the fingertip palms turn about the plate normal. docs/control.md.
+// passes): with the robot config's sensing it falls at 7.05 s (seeds 1-4: 5.6-7.1 s; 11.6 s on
+// the ideal plant). Measured (docs/control.md, "JVRC-1 on the 45° plates: the closed chain's CoM
+// mobility"): at 0.80 m the four-contact chain nearly locks the CoM's forward motion (mobility
+// 0.016-0.052 against TALOS's 0.10 on the level plates), so the plan's lean onto the hands is not
+// realised; with the plates at 0.90 m (jvrc1/multi_contact_walk_high.yaml, mobility 0.083) the
+// CoM follows the lean, but the fingertip palms turn about the plate normal from LF's first
+// unloading (1.0-1.25 s) and slide, and it falls at 11.8 s (ideal plant; 3.9-8.0 s with
+// realistic sensing). Open: a palm contact that holds the torsion.
 TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact");
   expectTheWalkSucceeds(run, "jvrc1.yaml");

@@ -5,13 +5,20 @@
 // plates of multi_contact_level.yaml even the force-distribution task's own wrenches fit.
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include "mcid/config/paths.hpp"
 #include "mcid/config/plan_loader.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/com.hpp"
+#include "mcid/model/configuration.hpp"
+#include "mcid/model/frames.hpp"
+#include "mcid/model/jacobians.hpp"
+#include "mcid/model/kinematics.hpp"
 #include "mcid/model/spatial.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
@@ -152,6 +159,74 @@ TEST(PlanFeasibility, JvrcWristsCarryTheRatiosOnThePaperPlates) {
       }
     }
     EXPECT_GE(p.com_margin, 0.08) << "phase " << p.phase;
+  }
+}
+
+// The closed chain's CoM mobility against an independent computation: the least-norm generalised
+// velocity v* that holds every contact frame still and moves the CoM at 1 m/s along x (a complete
+// orthogonal decomposition of the stacked constraints, not the analysis's null-space basis), so
+// that the mobility is 1 / |v*|; and v* stepped through the forward kinematics moves the CoM by
+// the step while the contacts stay put to second order.
+TEST(PlanFeasibility, ComMobilityIsTheInverseOfTheLeastNormVelocityThatHoldsTheContacts) {
+  const Analysis a("jvrc1_multi_contact.yaml", 3, "jvrc1.yaml");
+  const Model& model = a.model;
+  Data data(model);
+  for (const PhaseFeasibility& p : a.phases) {
+    std::vector<FrameIndex> frames;
+    for (int c : p.contacts) {
+      const int s = a.robot.surfaceIndex(a.plan.contacts[static_cast<std::size_t>(c)].name);
+      frames.push_back(model.frameIndex(a.robot.surfaces[static_cast<std::size_t>(s)].frame));
+    }
+    forwardKinematics(model, data, p.q);
+    computeComJacobian(model, data);
+    computeCenterOfMass(model, data);
+    const int rows = 6 * static_cast<int>(frames.size());
+    Eigen::MatrixXd A(rows + 1, model.nv());
+    for (std::size_t l = 0; l < frames.size(); ++l)
+      frameJacobian(model, data, frames[l], A.middleRows(6 * static_cast<int>(l), 6));
+    A.row(rows) = data.J_com.row(0);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(rows + 1);
+    b[rows] = 1.0;
+    const Eigen::VectorXd v = A.completeOrthogonalDecomposition().solve(b);
+    ASSERT_LE((A * v - b).norm(), 1e-8) << "phase " << p.phase;
+    EXPECT_NEAR(1.0 / v.norm(), p.com_mobility.x(), 1e-6 * p.com_mobility.x())
+        << "phase " << p.phase;
+    const double step = 1e-5 / v.norm();  // 10 µm of generalised motion
+    std::vector<Eigen::Vector3d> before;
+    for (FrameIndex f : frames) before.push_back(framePose(model, data, f).translation);
+    const Eigen::Vector3d com_before = data.com_position;
+    Eigen::VectorXd q = p.q;
+    integrate(model, p.q, v, step, q);
+    forwardKinematics(model, data, q);
+    computeCenterOfMass(model, data);
+    EXPECT_NEAR(data.com_position.x() - com_before.x(), step, 1e-3 * step);
+    for (std::size_t l = 0; l < frames.size(); ++l)
+      EXPECT_LE((framePose(model, data, frames[l]).translation - before[l]).norm(), 1e-3 * step);
+  }
+}
+
+// Why JVRC-1's CoM does not follow the plan's lean onto the hands on the plates at 0.8 m
+// (docs/control.md, "JVRC-1 on the 45° plates: the closed chain's CoM mobility"): with its
+// fingertip palms on the 45° plates its arms reach them almost straight, and the four-contact
+// chain moves the CoM forward at 0.041 m/s per unit generalised velocity with the hands placed
+// (0.071 in the first one-foot phase), against 0.105 / 0.099 for TALOS on its level plates, where
+// the walk succeeds; sideways (the walking direction) it keeps 0.13-0.14. The plates 0.10 m
+// higher (jvrc1_multi_contact_high.yaml) double it to 0.082 / 0.083. Feet only, 0.43.
+TEST(PlanFeasibility, JvrcFingertipPalmsOnThe80CentimetrePlatesLockTheForwardLean) {
+  const Analysis low("jvrc1_multi_contact.yaml", 3, "jvrc1.yaml");
+  const Analysis high("jvrc1_multi_contact_high.yaml", 3, "jvrc1.yaml");
+  const Analysis talos("multi_contact_level.yaml", 3);
+  for (const Analysis* a : {&low, &high, &talos}) {
+    EXPECT_GT(a->phases[0].com_mobility.x(), 0.4);  // feet only
+    EXPECT_GT(a->phases[0].com_mobility.y(), 0.3);
+  }
+  EXPECT_LT(low.phases[1].com_mobility.x(), 0.05);
+  EXPECT_GT(low.phases[1].com_mobility.x(), 0.035);
+  EXPECT_GT(low.phases[1].com_mobility.y(), 3.0 * low.phases[1].com_mobility.x());
+  EXPECT_LT(low.phases[2].com_mobility.x(), 0.075);
+  for (int k : {1, 2}) {
+    EXPECT_GT(high.phases[static_cast<std::size_t>(k)].com_mobility.x(), 0.078) << k;
+    EXPECT_GT(talos.phases[static_cast<std::size_t>(k)].com_mobility.x(), 0.095) << k;
   }
 }
 

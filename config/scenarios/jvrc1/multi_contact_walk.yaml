@@ -6,8 +6,10 @@
 # (eq. 50), compliant soles and palms and the robot config's sensor noise. It starts from the
 # quadruple-support stance of stand_multi_contact.yaml (the plan's first phase, the hands' reach,
 # is skipped). Why JVRC-1 and not TALOS: docs/control.md, "Section 5.2: per-phase feasibility".
-# EXPERIMENTAL — does not succeed yet: falls at 11.6 s (7.2 s on the unpadded plates). The plates
-# are rubber-padded (mu 1.2, config/worlds/jvrc1/guardrail_padded.yaml; the plan's palm pyramids
+# EXPERIMENTAL — does not succeed yet: falls at 7.05 s with the robot config's sensing (11.6 s on
+# the ideal plant, 7.2 s there on the unpadded plates; the lean onto the hands is not realised,
+# docs/control.md, "JVRC-1 on the 45° plates: the closed chain's CoM mobility"; the plates 0.10 m
+# higher: multi_contact_walk_high.yaml). The plates are rubber-padded (mu 1.2, config/worlds/jvrc1/guardrail_padded.yaml; the plan's palm pyramids
 # likewise): a vertical palm force on a 45° plate is on the edge of a mu = 1 cone. What is open:
 # docs/control.md, "Section 5.2 on the 45° plates"; the test is
 # MultiContactWalkSlow.DISABLED_JvrcWalksOnThe45DegreePlates.

@@ -7,6 +7,10 @@
 //    placements and the CoM above the planned CoM, starting from (and pulled towards) the
 //    previous phase's posture, as the motion would; its pose error and its closest joint-range
 //    limit;
+//  - the closed chain's CoM mobility at that posture: per world axis, how fast the CoM can move
+//    along it per unit generalised velocity that keeps every active contact fixed (a free robot
+//    has about 1 on each axis; near 0, the contacts lock the CoM along that axis, and a CoM task
+//    asking for motion there can only be met by contact motions the plant cannot make);
 //  - the torque-limited CoM feasible region at that posture (stanceAtPosture) and the margin of
 //    the planned CoM inside it over the whole phase;
 //  - the joint torques at the plan's own wrenches, the ones the force-distribution task asks for
@@ -56,11 +60,14 @@ struct PhaseFeasibility {
   std::vector<int> contacts;  ///< plan contact indices active in the phase (phase order)
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< planned CoM at the phase end
   Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();
-  Eigen::VectorXd q;                  ///< the stance IK's posture
-  bool reached = false;               ///< the IK met its tolerance
-  double ik_error = 0.0;              ///< worst pose (m or rad) / CoM (m) error left
-  double joint_range_margin = 0.0;    ///< smallest distance of a joint to its range limit (rad)
-  int joint_range_joint = -1;         ///< that joint
+  Eigen::VectorXd q;                ///< the stance IK's posture
+  bool reached = false;             ///< the IK met its tolerance
+  double ik_error = 0.0;            ///< worst pose (m or rad) / CoM (m) error left
+  double joint_range_margin = 0.0;  ///< smallest distance of a joint to its range limit (rad)
+  int joint_range_joint = -1;       ///< that joint
+  /// Per world axis a: |e_aᵀ J_G N| with N the projector onto the null space of the active
+  /// contacts' stacked frame Jacobians (6 rows each) at q.
+  Eigen::Vector3d com_mobility = Eigen::Vector3d::Zero();
   FeasibleRegion region;              ///< torque-limited CoM feasible region at q
   double friction_region_area = 0.0;  ///< the same contacts without the torque rows (m²)
   double com_margin = 0.0;  ///< min over the phase's CoM samples of the signed distance inside
