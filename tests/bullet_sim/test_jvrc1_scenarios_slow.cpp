@@ -26,9 +26,10 @@ TEST(Jvrc1ScenariosSlow, StandsTenSeconds) {
   RecordProperty("max_base_drift", ::testing::PrintToString(run.metric("max_base_drift")));
 }
 
-TEST(Jvrc1ScenariosSlow, SurvivesTwoHundredNewtonPushesAtTheWaist) {
-  // 0.1 s at t = 2 s, in the four directions (README: 200 N), 3 s to recover.
-  for (const std::string force : {"0,200,0", "0,-200,0", "200,0,0", "-200,0,0"}) {
+TEST(Jvrc1ScenariosSlow, SurvivesTheLargestSearchedPushesAtTheWaist) {
+  // 0.1 s at t = 2 s, 3 s to recover. README: 210 N sideways and 225 N forward and backward are
+  // the largest survived in 15 N steps (225 N sideways and 240 N forward or backward fall).
+  for (const std::string force : {"0,210,0", "0,-210,0", "225,0,0", "-225,0,0"}) {
     const ScenarioRun run =
         runScenario("jvrc1/stand.yaml", "jvrc1_push_" + force,
                     "--duration 5 --push base_link,2,0.1," + force + " " + kIdealPlant);
@@ -49,7 +50,7 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsToThePlannedCoM) {
   const ScenarioRun run = runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.03);  // README: 2.4 cm (criterion 5 cm)
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.009);  // README: 0.6 cm (criterion 5 cm)
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
@@ -83,6 +84,14 @@ TEST(Jvrc1ScenariosSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) 
 // drawn for seed 1; the QP's wall-clock budget off so that the machine's load does not enter.
 const std::string kRealisticSeedOne = "--set controller.params.qp.time_limit_fraction=0";
 
+/// The walk ran to its end: no fall, the plan finished, the final CoM within `max_com_error` (m).
+void expectWalkFinished(const ScenarioRun& run, double max_com_error, const std::string& what) {
+  ASSERT_EQ(run.exit_code, 0) << what << ": " << run.output;
+  EXPECT_EQ(run.summary["fell"], false) << what;
+  EXPECT_EQ(run.metric("plan_finished"), 1.0) << what;
+  EXPECT_LE(run.metric("final_com_error_xy"), max_com_error) << what;
+}
+
 TEST(Jvrc1ScenariosSlow, WithRealisticSensingStandsAndHoldsTheQuadrupleStance) {
   const ScenarioRun stand =
       runScenario("jvrc1/stand.yaml", "jvrc1_stand_real", "--duration 10 " + kRealisticSeedOne);
@@ -96,16 +105,43 @@ TEST(Jvrc1ScenariosSlow, WithRealisticSensingStandsAndHoldsTheQuadrupleStance) {
   EXPECT_LE(stance.metric("final_com_error_xy"), 0.0045);  // 3.8 mm (ideal 3.0 mm)
 }
 
-// OPEN: with realistic sensing, latency and model error the JVRC-1 walk falls (seed 1: at 9.25 s,
-// tilted 25°). It finishes with the sensing ideal (final CoM 3.0 cm) or with the model error 0
-// (3.1 cm); latency 0 alone does not save it (falls at 8.9 s). docs/your_robot.md, "Realistic
-// sensing on JVRC-1", has the measurements; enable this test when the walk absorbs both.
-TEST(Jvrc1ScenariosSlow, DISABLED_WalksTheElevenStepsWithRealisticSensing) {
+// With realistic sensing, latency and model error (the robot configuration's default), anchored
+// at touchdown (the scenario's eq. 13 anchor; with the plan's anchors seed 1 falls at 9.25 s):
+// docs/your_robot.md, "Realistic sensing on JVRC-1", seeds 1-6 all finish at 0.1-2.2 cm.
+TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsWithRealisticSensing) {
   const ScenarioRun run =
       runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real", kRealisticSeedOne);
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.05);  // the scenario's criterion
+  expectWalkFinished(run, 0.008, "seed 1");  // README: 0.46 cm (criterion 5 cm)
+  for (const int seed : {2, 3}) {
+    const std::string s = std::to_string(seed);
+    expectWalkFinished(runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real_seed" + s,
+                                   kRealisticSeedOne + " --set seed=" + s),
+                       0.03, "seed " + s);  // 2.2 and 0.13 cm
+  }
+}
+
+// The entrance walk (section 5.1 c) on JVRC-1, realistic sensing, seed 1: the tiles, and the
+// shoulders on the posts (docs/your_robot.md, "The collision walks on JVRC-1").
+TEST(Jvrc1ScenariosSlow, EntranceWalkFinishesWhileTheShouldersMeetThePosts) {
+  const ScenarioRun run =
+      runScenario("jvrc1/entrance_walk.yaml", "jvrc1_entrance_walk", kRealisticSeedOne);
+  expectWalkFinished(run, 0.008, "entrance");         // README: 0.44 cm (criterion 5 cm)
+  EXPECT_GE(run.metric("unexpected_contacts"), 3.0);  // 7 episodes on the posts, from 10.1 s
+  bool shoulder = false;
+  for (const auto& hit : run.summary["unexpected_contacts"])
+    shoulder |= hit["link"].get<std::string>().find("SHOULDER") != std::string::npos;
+  EXPECT_TRUE(shoulder);
+}
+
+// OPEN: inside the scaffold JVRC-1 falls at 4.6 s (ideal plant: 7.2 s). The left elbow meets the
+// left rail in the first weight transfer and holds the body back; the DCM balance saturates its
+// ZMP modification against that lag, and when the plan swings the body right the true DCM
+// overshoots to -0.22 m against the plan's -0.10 m, into the right rail (docs/your_robot.md).
+TEST(Jvrc1ScenariosSlow, DISABLED_ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
+  const ScenarioRun run =
+      runScenario("jvrc1/scaffold_walk.yaml", "jvrc1_scaffold_walk", kRealisticSeedOne);
+  expectWalkFinished(run, 0.05, "scaffold");
+  EXPECT_GE(run.metric("unexpected_contacts"), 1.0);
 }
 
 }  // namespace
