@@ -1,6 +1,7 @@
 #include "mcid/control/qp_formulation.hpp"
 
 #include "mcid/core/errors.hpp"
+#include "mcid/optimization/fallback_solver.hpp"
 
 namespace mcid {
 
@@ -77,6 +78,8 @@ QpFormulation::QpFormulation(const Model& model,
   problem_.taskTarget(release_task_).setZero();
   problem_.taskWeights(release_task_).setZero();
   solver_->setup(problem_.pattern().structure(), params.settings);
+  auto* chain = dynamic_cast<FallbackSolver*>(solver_.get());
+  rows_solver_ = chain != nullptr ? &chain->primary() : solver_.get();
 }
 
 QpFormulation::~QpFormulation() = default;
@@ -166,8 +169,20 @@ Eigen::Ref<Eigen::VectorXd> QpFormulation::selfCollisionLower() {
 
 const QpResult& QpFormulation::solve() {
   problem_.form(qp_);
-  result_ = &solver_->solve(qp_, warm_ ? WarmStart::kFromPrevious : WarmStart::kNone);
+  const WarmStart warm = warm_ ? WarmStart::kFromPrevious : WarmStart::kNone;
   contact_rows_released_ = false;
+  if (contact_id_ < 0) {
+    result_ = &solver_->solve(qp_, warm);
+  } else {
+    // With the rows: the chain's primary, warm then once cold (the chain's own retry), and no
+    // secondary: a fallback that allocates is for the QP the controller cannot do without, not
+    // for an option that can be dropped.
+    rows_solver_->setTimeLimit(params_.settings.time_limit_us);
+    result_ = &rows_solver_->solve(qp_, warm);
+    if (!result_->solved() && result_->status != QpStatus::kTimeLimit &&
+        warm == WarmStart::kFromPrevious)
+      result_ = &rows_solver_->solve(qp_, WarmStart::kNone);
+  }
   if (!result_->solved() && result_->status != QpStatus::kTimeLimit && contact_id_ >= 0) {
     // Held contacts, torque limits and the joint bounds can leave no solution: solve again with
     // the contacts as Table 2's tasks only (the slack unbounded) rather than send the safe command.

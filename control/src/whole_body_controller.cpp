@@ -454,6 +454,9 @@ const QpResult& WholeBodyController::lastQpResult() const {
 }
 const TickTiming& WholeBodyController::lastTiming() const { return impl_->timing; }
 int WholeBodyController::qpVariables() const { return impl_->formulation->numVariables(); }
+bool WholeBodyController::qpContactRowsReleased() const {
+  return impl_->formulation->contactRowsReleased();
+}
 const DenseQp& WholeBodyController::lastQp() const { return impl_->formulation->denseQp(); }
 double WholeBodyController::planTime() const { return impl_->follower.reference().plan_time; }
 bool WholeBodyController::planFinished() const { return impl_->follower.finished(); }

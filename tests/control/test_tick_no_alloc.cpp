@@ -5,6 +5,7 @@
 // interposing malloc and operator new (alloc_counter.hpp), on the controller's update alone and on
 // the whole closed-loop tick (measurement, controller, plant steps, log row).
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -132,11 +133,12 @@ TEST(TickNoAlloc, FourContacts) {
 }
 
 // Issue 11.3's contact-consistency rows (qp.contact_acceleration_bound > 0): written per tick into
-// the rows reserved at construction. OPEN, disabled: with the bound at 0.05 the tick bench's
-// four-contact stance gets a QP that neither the rows nor the re-solve without them solves at
-// tick 263 (the Ipopt fallback then allocates and takes seconds per tick); the option is
-// experimental and off in every preset until this passes (docs/control.md, issue 11.3).
-TEST(TickNoAlloc, DISABLED_FourContactsWithTheContactConsistencyRows) {
+// the rows reserved at construction. With the rows the QP goes to the chain's active-set solver
+// only; when they leave it unsolvable it is solved again without them by the whole chain (the
+// bound at 0.05 holds on most ticks of the tick bench's four-contact stance and is dropped on
+// some: both paths run here). Before, the first attempt went through the whole chain, and at
+// tick 263 Ipopt answered the QP with the rows (allocating, seconds per tick).
+TEST(TickNoAlloc, FourContactsWithTheContactConsistencyRows) {
   const StandingSetup setup;
   ControllerParams params =
       config::loadControllerParams(config::controllerPresetPath("multi_contact"));
@@ -144,15 +146,22 @@ TEST(TickNoAlloc, DISABLED_FourContactsWithTheContactConsistencyRows) {
   TickBenchSetup s = makeTickBenchSetup(setup.model, setup.robot, params, 4, 3.0);
   for (int i = 0; i < 200; ++i) s.tick();
   std::size_t allocations = 0;
+  int held = 0, released = 0, fallbacks = 0;
   for (int i = 0; i < 1000; ++i) {
     s.plant->measure(s.measurements);
     AllocationCounter count;
     const TickStatus st = s.controller->update(s.measurements, s.output);
     allocations += count.allocations();
-    ASSERT_TRUE(st.ok() || st.safety == SafetyReason::kQpTimeLimit) << i;
+    ASSERT_TRUE(st.ok()) << i << ": " << toString(st.safety);
+    (s.controller->qpContactRowsReleased() ? released : held) += 1;
+    fallbacks += s.controller->lastQpResult().used_fallback;
     s.plant->step(s.output.joint_torques, 1e-3);
   }
   EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_GT(held, 500);    // the rows are the solve most of the time,
+  EXPECT_GT(released, 0);  // and the proof covers the re-solve without them
+  std::printf("contact rows held on %d ticks, dropped on %d\n", held, released);
 }
 
 TEST(TickNoAlloc, TheSafeCommandPaths) {

@@ -57,7 +57,9 @@ class QpFormulation {
   Eigen::Ref<Eigen::VectorXd> selfCollisionLower();
 
   /// Forms and solves the QP, warm-started from the previous tick after the first solve. With
-  /// contact-consistency rows, a QP they make unsolvable is solved again without them.
+  /// contact-consistency rows, the QP with them goes to the solver chain's primary only (the
+  /// in-house active-set solver, warm then cold: no fallback that allocates is started for an
+  /// option), and a QP they make unsolvable is solved again without them by the whole chain.
   const QpResult& solve();
   /// Whether the last solve() had to drop the contact-consistency rows.
   bool contactRowsReleased() const { return contact_rows_released_; }
@@ -85,6 +87,7 @@ class QpFormulation {
   QpProblem problem_;
   DenseQp qp_;
   std::unique_ptr<QpSolver> solver_;
+  QpSolver* rows_solver_ = nullptr;  // the chain's primary (solver_ itself if it is no chain)
   const QpResult* result_ = nullptr;
   bool warm_ = false;
   bool contact_rows_released_ = false;

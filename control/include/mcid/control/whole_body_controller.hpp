@@ -64,6 +64,8 @@ class WholeBodyController final : public Controller {
   const TickTiming& lastTiming() const;
   /// Number of QP variables (nv + generators).
   int qpVariables() const;
+  /// Whether the last QP had to drop the contact-consistency rows (qp.contact_acceleration_bound).
+  bool qpContactRowsReleased() const;
   /// The QP of the last tick that formed one (eq. 14), as the solver got it: for diagnostics and
   /// for the dense floor of `mcid bench tick` (one LLT of its Hessian).
   const DenseQp& lastQp() const;
