@@ -38,7 +38,7 @@ anti_windup:
   rescale_velocity_error: true
 # Not in the paper (see docs/control.md); listed so that `--set controller.params.<key>` reaches them.
 dcm: {enabled: true, poles: [3.0, 4.0, 20.0], zmp_response_rate: 25.0, integral_limit: 0.05, max_zmp_modification: 0.10}
-estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, yaw: plan, accelerometer_calibration_time: 0}  # tilt observer gains (ref. [20]); base yaw: plan or gyro; IMU calibration: docs/bullet_sim.md
+estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, yaw: plan, anchor: planned, accelerometer_calibration_time: 0}  # tilt observer gains (ref. [20]); base yaw: plan or gyro; eq. 13 anchor: planned or touchdown; IMU calibration: docs/bullet_sim.md
 joint_limits: {position_margin: 0.02, position_horizon: 0.1, velocity_horizon: 0.02, velocity_fraction: 1.0}
 self_collision: {pairs: [], influence_distance: 0.08, safety_distance: 0.02, damping: 1.0, horizon: 0.02}
 qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_iterations: 1000, time_limit_us: 0, time_limit_fraction: 0.5, secondary_min_us: 1000, ipopt_tolerance: 1.0e-6, contact_acceleration_bound: 0}  # budget of the chain: time_limit_us, or this fraction of the control period (0: none); Ipopt (fallback, its tolerance) starts only with secondary_min_us left; contact_acceleration_bound > 0 also holds each support contact's acceleration within ±bound (issue 11.3, docs/control.md)

@@ -83,6 +83,12 @@ struct WholeBodyController::Impl {
   // Logged signals (storage owned here, registered once).
   Eigen::Vector2d zmp_measured = Eigen::Vector2d::Zero(), zmp_qp = Eigen::Vector2d::Zero();
   Eigen::Vector3d com_desired = Eigen::Vector3d::Zero();
+  /// The CoM acceleration the QP planned, J_G α̇ + J̇_G α (0 when its torques were not sent), and
+  /// the planned and measured total contact force: Σf_ref − m(g + c̈_planned) is the integral
+  /// term's base share, Σf_ref − Σf_meas what the plan did not realise (docs/control.md, "The
+  /// QP's vertical force against the measured one").
+  Eigen::Vector3d com_acc_qp = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_qp = Eigen::Vector3d::Zero(), force_meas = Eigen::Vector3d::Zero();
   double log_plan_time = 0, log_plan_time_left = 0, log_phase = 0, log_phase_time_left = 0,
          log_qp_status = 0, log_qp_iterations = 0, log_qp_us = 0, log_qp_backend = 0,
          log_qp_fallback = 0, log_safety = 0, log_fault = 0, log_antiwindup = 1,

@@ -48,6 +48,14 @@ void WholeBodyController::Impl::logSignals() {
     sum_ref += s.wrench_reference.head<3>();
     sum_meas += s.wrench_measured.head<3>();
   }
+  force_qp = sum_ref;
+  force_meas = sum_meas;
+  if (status.safety == SafetyReason::kNone) {
+    com_acc_qp.noalias() = data->J_com * formulation->acceleration();
+    com_acc_qp += data->Jdot_com_v;
+  } else {
+    com_acc_qp.setZero();
+  }
   auto ratio = [](double f, double total) { return std::abs(total) > 1e-6 ? f / total : 0.0; };
   for (int c = 0; c < contacts.size(); ++c) {
     const ContactState& s = contacts.state(c);
@@ -92,6 +100,9 @@ void WholeBodyController::registerLogSignals(LogRegistry& r) {
   r.addVector("zmp_est", s.zmp_measured.data(), 2, xy);
   r.addVector("com_des", s.com_desired.data(), 3, xyz);
   r.addVector("com_est", s.data->com_position.data(), 3, xyz);
+  r.addVector("com_acc_qp", s.com_acc_qp.data(), 3, xyz);
+  r.addVector("force_qp", s.force_qp.data(), 3, xyz);
+  r.addVector("force_meas", s.force_meas.data(), 3, xyz);
   r.addVector("dcm_des", s.dcm.dcmDesired().data(), 2, xy);
   r.addVector("dcm_est", s.dcm.dcm().data(), 2, xy);
   // The plan sampled at plan time, which the re-planned reference (issue 10.5) steers back to.

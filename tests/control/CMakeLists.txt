@@ -10,6 +10,9 @@ mcid_add_test(test_wbc_rigid_plant SOURCES test_wbc_rigid_plant.cpp LIBS mcid::t
 # The controller in Bullet through `mcid run`: a short stand by default, the scenarios `slow`.
 mcid_add_test(test_wbc_bullet SOURCES test_wbc_bullet.cpp LIBS nlohmann_json::nlohmann_json mcid::bullet_sim
               LABELS cli)
+# The QP's planned vertical force against the soles' (docs/control.md): two short stands.
+mcid_add_test(test_vertical_force_gap SOURCES test_vertical_force_gap.cpp
+              LIBS nlohmann_json::nlohmann_json mcid::bullet_sim LABELS cli)
 mcid_add_test(test_wbc_bullet_slow SOURCES test_wbc_bullet_slow.cpp LIBS nlohmann_json::nlohmann_json mcid::bullet_sim
               LABELS slow TIMEOUT 1800)
 mcid_add_test(test_plan_follower SOURCES test_plan_follower.cpp LIBS mcid::control mcid::config)

@@ -157,6 +157,26 @@ TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmE
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
+// Issue 10.5: the re-plan with eq. 13 anchored at touchdown removes that drift: the flat walk ends
+// 0.74 cm from the plan (0.82 by default, 3.55 with planned anchors), its ZMP modification peaks
+// at 0.097 m (0.140 by default). Off by default all the same: at the entrance it falls at four of
+// six initial yaws and the late landings make the walks' timing sensitive (docs/control.md,
+// "The centroidal reference under the plan clock"). Ideal plant, no QP budget.
+TEST(WbcBulletSlow, WithTheReplanAnchoredAtTouchdownTheFlatWalkEndsWithinACentimetre) {
+  const ScenarioRun run =
+      runScenario("flat_walk.yaml", "flat_walk_replan_touchdown",
+                  kIdealPlant +
+                      " --set controller.params.qp.time_limit_fraction=0"
+                      " --set controller.params.transitions.centroidal_replan.enabled=true"
+                      " --set controller.params.estimator.anchor=touchdown");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.010);
+  EXPECT_LE(run.metric("max_zmp_modification"), 0.11);
+  RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+}
+
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
 // bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk,
 // against 1.09 and 0.8 cm with s rescaled (the default).
