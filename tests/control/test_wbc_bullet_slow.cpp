@@ -239,12 +239,14 @@ TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmE
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
-// Issue 10.5: the re-plan with eq. 13 anchored at touchdown removes that drift: the flat walk ends
-// 0.74 cm from the plan (0.82 by default, 3.55 with planned anchors), its ZMP modification peaks
-// at 0.097 m (0.140 by default). Off by default all the same: at the entrance it falls at four of
-// six initial yaws and the late landings make the walks' timing sensitive (docs/control.md,
-// "The centroidal reference under the plan clock"). Ideal plant, no QP budget.
-TEST(WbcBulletSlow, WithTheReplanAnchoredAtTouchdownTheFlatWalkEndsWithinACentimetre) {
+// Issue 10.5: the re-plan with eq. 13 anchored at touchdown: the flat walk ends 1.19 cm from the
+// plan (1.6 by default, 1.85 with planned anchors; 0.49 cm against 1.61 with realistic sensing),
+// its ZMP modification peaks at 0.069 m (0.090 by default). Before flat_walk.yaml's swing-foot fix
+// (issue 12.7) every landing was late and this measured 0.74 cm against 0.82 (3.55 with planned
+// anchors). Off by default all the same: the entrance walk, which keeps the preset's swing, falls
+// at four of six initial yaws with it (docs/control.md, "The centroidal reference under the plan
+// clock"). Ideal plant, no QP budget.
+TEST(WbcBulletSlow, WithTheReplanAnchoredAtTouchdownTheFlatWalkEndsClosestToItsPlan) {
   const ScenarioRun run =
       runScenario("flat_walk.yaml", "flat_walk_replan_touchdown",
                   kIdealPlant +
@@ -254,8 +256,8 @@ TEST(WbcBulletSlow, WithTheReplanAnchoredAtTouchdownTheFlatWalkEndsWithinACentim
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.010);
-  EXPECT_LE(run.metric("max_zmp_modification"), 0.11);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.014);
+  EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
