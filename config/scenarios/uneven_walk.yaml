@@ -23,6 +23,13 @@ controller:
     # at 8.2 s). With the descent the 10 seeds 1-10 finish the plan without a fall (ideal plant;
     # final CoM 1.2-4.3 cm, seed 7 5.5 cm; docs/control.md, "The uneven floor").
     transitions: {descent_speed: 0.1}
+    # The flat walk's swing-foot tracking (issue 12.7, flat_walk.yaml; docs/control.md, "Swing-foot
+    # tracking on the flat walk"): eq. 27's base bound sized to TALOS and Table 2's multi-contact
+    # feet. With them seeds 1-10 succeed with realistic sensing, final CoM 2.0-3.1 cm (seed 7
+    # 2.5 cm, 5.5 cm before), the contact detection's +-0.2 s still absorbing the tiles' early
+    # and late landings (plan clock holding 0-133 ticks, catching up 500-1100 per walk).
+    anti_windup: {max_base_angular_acceleration_deg: [25, 25, 25]}
+    tasks: {feet: {pose: {kp: 1000, kd: 100, weight: 10000}}}
 duration: 18.0
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1

@@ -36,11 +36,13 @@ void expectUnevenSeedFinishes(const std::string& seed) {
 }
 
 // Seed 1 of the uneven tiles (1 cm): the plan finishes, the final CoM within 5 cm of the plan
-// (3.5 cm measured), the yaw deviation is reported (0.6 deg measured).
+// (2.2 cm measured with the swing-foot fix of issue 12.7, 3.5 cm before), the yaw deviation is
+// reported (0.7 deg measured). Seeds 1-10 all succeed (1.4-2.2 cm; docs/control.md).
 TEST(CollisionWalksSlow, UnevenFloorSeedOneFinishes) { expectUnevenSeedFinishes("1"); }
 
 // Seed 6, which falls at 13.6 s with the plan's yaw (max yaw deviation 2.7 deg unseen by the
-// estimator), finishes with the gyro's (final CoM 3.3 cm, yaw 0.8 deg measured).
+// estimator), finishes with the gyro's (final CoM 1.8 cm, yaw 0.5 deg measured; 3.3 cm before
+// the swing-foot fix).
 TEST(CollisionWalksSlow, UnevenFloorSeedSixFinishesWithTheGyrosYaw) {
   expectUnevenSeedFinishes("6");
 }
@@ -48,7 +50,7 @@ TEST(CollisionWalksSlow, UnevenFloorSeedSixFinishesWithTheGyrosYaw) {
 // Seed 2, which fell at 8.2 s (a late landing over a low tile: the right foot still 2.3 cm up
 // when the plan clock's 0.2 s hold timed out, the plan loaded it, a knee on a tile), finishes
 // now that the late landing keeps descending (uneven_walk.yaml's transitions.descent_speed;
-// final CoM 2.75 cm, yaw 0.8 deg measured).
+// final CoM 2.1 cm, yaw 0.6 deg measured; 2.75 cm before the swing-foot fix).
 TEST(CollisionWalksSlow, UnevenFloorSeedTwoFinishesWithTheLateLandingDescending) {
   expectUnevenSeedFinishes("2");
 }
@@ -223,20 +225,20 @@ TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaTwoTheScaffoldWalkStillFini
   EXPECT_GE(high.metric("unexpected_contacts"), 8.0);  // 18 episodes measured
 }
 
-// Section 5.3.1 on the uneven tiles without the entrance (seed 1): without the anti-windup at
-// λ = 0.2 the walk falls (14.2 s measured), at λ = 2 it finishes 7.4 cm from the plan, missing the
-// 5 cm criterion (the paper: both unstable); with it, 4.2 cm (realistic sensing).
-TEST(CollisionWalksSlow, WithoutTheAntiWindupTheUnevenWalkFallsAtLowGainAndMissesAtHigh) {
+// Section 5.3.1 on the uneven tiles without the entrance (seed 1): without the anti-windup the
+// walk falls at both gains, as the paper's became unstable: at λ = 0.2 at 6.8 s, at λ = 2 at
+// 17.4 s (the base sinking below 0.6 m as the integral terms wind up); with it, it succeeds
+// (2.7 cm, realistic sensing). Before uneven_walk.yaml took the flat walk's swing-foot fix
+// (issue 12.7): 14.2 s, and finishing 7.4 cm off at λ = 2.
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheUnevenWalkFallsAtBothGains) {
   const ScenarioRun low = runWithoutAntiWindup("uneven_walk", "0.2");
   ASSERT_FALSE(low.summary.is_null()) << low.output;
   EXPECT_EQ(low.summary["fell"], true);
-  EXPECT_GT(low.summary["fall_time"].get<double>(), 11.0);  // 14.2 s measured
+  EXPECT_LT(low.summary["fall_time"].get<double>(), 10.0);  // 6.8 s measured
   const ScenarioRun high = runWithoutAntiWindup("uneven_walk", "2.0");
   ASSERT_FALSE(high.summary.is_null()) << high.output;
-  EXPECT_EQ(high.summary["fell"], false);
-  EXPECT_EQ(high.metric("plan_finished"), 1.0);
-  EXPECT_GT(high.metric("final_com_error_xy"), 0.05);  // 7.4 cm measured
-  EXPECT_LT(high.metric("final_com_error_xy"), 0.10);
+  EXPECT_EQ(high.summary["fell"], true);
+  EXPECT_GT(high.summary["fall_time"].get<double>(), 14.0);  // 17.4 s measured
 }
 
 // Section 5.3.1 on the flat floor (docs/control.md, "The anti-windup ablation"), the outcome
