@@ -239,6 +239,28 @@ TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmE
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
+// Issue 10.5: the re-plan with eq. 13 anchored at touchdown: the flat walk ends 1.19 cm from the
+// plan (1.6 by default, 1.85 with planned anchors; 0.49 cm against 1.61 with realistic sensing),
+// its ZMP modification peaks at 0.069 m (0.090 by default). Before flat_walk.yaml's swing-foot fix
+// (issue 12.7) every landing was late and this measured 0.74 cm against 0.82 (3.55 with planned
+// anchors). Off by default all the same: the entrance walk, which keeps the preset's swing, falls
+// at four of six initial yaws with it (docs/control.md, "The centroidal reference under the plan
+// clock"). Ideal plant, no QP budget.
+TEST(WbcBulletSlow, WithTheReplanAnchoredAtTouchdownTheFlatWalkEndsClosestToItsPlan) {
+  const ScenarioRun run =
+      runScenario("flat_walk.yaml", "flat_walk_replan_touchdown",
+                  kIdealPlant +
+                      " --set controller.params.qp.time_limit_fraction=0"
+                      " --set controller.params.transitions.centroidal_replan.enabled=true"
+                      " --set controller.params.estimator.anchor=touchdown");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.014);
+  EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
+  RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+}
+
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
 // bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk
 // with the preset's ω̇_B,max (the paper's 5 deg/s²), against 1.09 and 0.8 cm with s rescaled.
