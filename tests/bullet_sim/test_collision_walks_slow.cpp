@@ -26,10 +26,11 @@ void expectUnevenSeedFinishes(const std::string& seed) {
   EXPECT_EQ(run.summary["success"], true);
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LT(run.metric("final_com_error_xy"), 0.05);
+  // The criterion is 5 cm; seeds 1-10 measure 1.4-2.2 cm since the swing-foot fix (README).
+  EXPECT_LT(run.metric("final_com_error_xy"), 0.03);
   const double yaw = run.metric("max_yaw_deviation_deg");
   EXPECT_GE(yaw, 0.0);
-  EXPECT_LT(yaw, 2.0);  // the gyro's yaw: 0.4-1.2 deg on seeds 1-10 (1.4-3.7 with the plan's)
+  EXPECT_LT(yaw, 1.2);  // the gyro's yaw: 0.4-0.8 deg on seeds 1-10 (1.4-3.7 with the plan's)
   EXPECT_EQ(run.metric("unexpected_contacts"), 0.0);  // the tiles are ground, the soles expected
   ::testing::Test::RecordProperty("final_com_error_xy",
                                   ::testing::PrintToString(run.metric("final_com_error_xy")));
