@@ -26,16 +26,6 @@ controller:
     # Then: trail 0.8-1.1 cm, heel-strike pitch within 0.023 rad of the plan, landings on time.
     anti_windup: {max_base_angular_acceleration_deg: [25, 25, 25]}
     tasks: {feet: {pose: {kp: 1000, kd: 100, weight: 10000}}}
-    # Eq. 13 anchored where each foot touched down instead of at its planned placement (a
-    # deviation from the paper, which assumes the foot lands where planned; TALOS's does not:
-    # 3-4 cm off before the swing-foot fix above, about 1 cm after it, more after a push). With
-    # the planned anchors a foot that lands off its plan slides the base estimate by that error
-    # while the weight moves onto it, and the planned DCM slides with it: after a waist push that
-    # widens the step the transfer falls short and the robot tips over the foot it lifts next
-    # (before the swing-foot fix, 80 N pushes felled 6 of robustness_first60's 60 realistic
-    # walks, none anchored at touchdown; docs/campaigns.md, "The walk's falls after a push").
-    # Ideal plant: final CoM 1.2 cm from the plan, against 1.6 cm with the planned anchors.
-    estimator: {anchor: touchdown}
 duration: 18.0
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1
