@@ -1,6 +1,7 @@
 // `mcid campaign` and `mcid reproduce` without simulating: the expansion into runs, the merge of
 // summaries into fall rates with Wilson intervals, goals, resumption, bad files, the Slurm script,
 // and the reproduce table's reporting of missing scenarios and finished rows.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -80,7 +81,9 @@ std::pair<double, double> wilson(double k, double n) {
   const double z = 1.959963984540054, p = k / n;
   const double c = (p + z * z / (2 * n)) / (1 + z * z / n);
   const double h = z / (1 + z * z / n) * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n));
-  return {c - h, c + h};
+  // The interval lies in [0, 1]; at k = 0 (k = n) c - h (c + h) is 0 (1) up to rounding, which
+  // would print as "-0.0 %" for some n.
+  return {std::max(0.0, c - h), std::min(1.0, c + h)};
 }
 
 std::string pct(double v) {
