@@ -119,7 +119,7 @@ TEST(CampaignCli, DryRunExpandsStudiesConditionsAndSeedsDeterministically) {
 
 TEST(CampaignCli, TheShippedCampaignsAndTheOutcomeTableLoad) {
   for (const char* name : {"smoke", "robustness", "push_recovery", "robustness_levels",
-                           "uneven_model_error", "robustness_first60", "robustness_partial"}) {
+                           "uneven_model_error", "robustness_first60"}) {
     const std::string file = sourceRoot() + "/config/campaigns/" + name + ".yaml";
     EXPECT_NO_THROW(config::loadCampaign(file)) << file;
   }
@@ -452,9 +452,8 @@ TEST(CampaignCli, TheDocumentedFallRatesAreTheShippedCampaignsWilsonIntervals) {
   for (const auto& figures :
        expectDocumentedCampaign("robustness_first60.yaml", "robustness_first60", 2, 0))
     EXPECT_NE(readme.find(figures), std::string::npos) << figures;
-  // And the same campaign on today's walk, as far as it ran (robustness_partial.yaml's seeds).
-  for (const auto& figures :
-       expectDocumentedCampaign("robustness_partial.yaml", "robustness_partial", 2, 0))
+  // And the whole campaign on today's walk.
+  for (const auto& figures : expectDocumentedCampaign("robustness.yaml", "robustness", 2, 0))
     EXPECT_NE(readme.find(figures), std::string::npos) << figures;
 }
 
