@@ -216,14 +216,24 @@ ScenarioRun runWithoutAntiWindup(const std::string& scenario, const std::string&
 
 // Section 5.3.1 in the scaffold (docs/control.md, "The anti-windup ablation"): without the
 // anti-windup at λ = 2 the walk finishes (0.8 cm measured), where the paper's became unstable.
-// The λ = 0.2 row (falls at 10.6 s) is not asserted: its last second costs ~400 s of wall time
-// (349 QP failures, each answered by Ipopt).
+// The λ = 0.2 row falls at 10.6 s (WithoutTheAntiWindupAtLambdaPointTwoTheScaffoldWalkFalls).
 TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaTwoTheScaffoldWalkStillFinishes) {
   const ScenarioRun high = runWithoutAntiWindup("scaffold_walk", "2.0");
   ASSERT_FALSE(high.summary.is_null()) << high.output;
   EXPECT_EQ(high.summary["success"], true) << high.output;
   EXPECT_LT(high.metric("final_com_error_xy"), 0.02);  // 0.8 cm measured
   EXPECT_GE(high.metric("unexpected_contacts"), 8.0);  // 18 episodes measured
+}
+
+// Section 5.3.1 in the scaffold at λ = 0.2: without the anti-windup the walk falls at 10.6 s, a
+// knee on the floor, as the paper's became unstable (the README's generated outcome table). Its
+// last second before the fall takes most of the test's 1.5 min of wall time: the QP fails on
+// hundreds of ticks and Ipopt answers each.
+TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaPointTwoTheScaffoldWalkFalls) {
+  const ScenarioRun low = runWithoutAntiWindup("scaffold_walk", "0.2");
+  ASSERT_FALSE(low.summary.is_null()) << low.output;
+  EXPECT_EQ(low.summary["fell"], true);
+  EXPECT_NEAR(low.summary["fall_time"].get<double>(), 10.6, 0.5);  // 10.62 s measured
 }
 
 // Section 5.3.1 on the uneven tiles without the entrance (seed 1): without the anti-windup the
