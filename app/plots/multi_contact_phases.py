@@ -15,7 +15,6 @@ For every plan phase of an `mcid run` output directory (log.h5 or log.csv), aver
 usage: /usr/bin/python3 app/plots/multi_contact_phases.py DIR [--mu 0.7] [--robot ROBOT.yaml] [--joints N]
 """
 import argparse
-import math
 import os
 import re
 import sys
@@ -30,8 +29,9 @@ PALMS = ("left_palm", "right_palm")
 
 
 def rotation(roll, pitch, yaw):
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
-                              math.cos(yaw), math.sin(yaw))
+    """The rotation matrix of roll, pitch, yaw (z-y-x; scalars or arrays of one element)."""
+    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
+                              np.cos(yaw), np.sin(yaw))
     return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
                      [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
                      [-sp, cp * sr, cp * cr]])

@@ -29,9 +29,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from multi_contact_phases import rotation  # noqa: E402
 from plot_run import labelled_runs  # noqa: E402
 
 CONTACTS = ("left_sole", "right_sole", "left_palm", "right_palm")
+
+
+def finish(fig, axes, title, path, ncol=1):
+    """Legends in the first column, the title, and the PNG written."""
+    for ax in axes[:, 0]:
+        ax.legend(loc="best", fontsize=7, ncol=ncol)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
 
 
 def diagnosis(rs, path):
@@ -63,12 +74,7 @@ def diagnosis(rs, path):
         ax.set_ylabel("cm")
         ax.set_xlabel("time (s)")
         ax.set_xlim(0, min(t[-1], 8.0))
-    for ax in axes[:, 0]:
-        ax.legend(loc="best", fontsize=7)
-    fig.suptitle("Section 5.2 on TALOS: where the swing, the QP's wrenches and the measurement part")
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    finish(fig, axes, "Section 5.2 on TALOS: where the swing, the QP's wrenches and the measurement part", path)
 
 
 def forces(rs, path):
@@ -90,20 +96,7 @@ def forces(rs, path):
             ax.set_ylabel(n + " ratio z")
         axes[0, j].set_title(label)
         axes[-1, j].set_xlabel("time (s)")
-    for ax in axes[:, 0]:
-        ax.legend(loc="best", fontsize=7, ncol=2)
-    fig.suptitle("Figures 17-20: forces and ratios, null-space admittance (eq. 45) and eq. 42")
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-
-
-def rotation(roll, pitch, yaw):
-    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
-                              np.cos(yaw), np.sin(yaw))
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
+    finish(fig, axes, "Figures 17-20: forces and ratios, null-space admittance (eq. 45) and eq. 42", path, ncol=2)
 
 
 def twist_about_normal(c, palm):
@@ -146,12 +139,7 @@ def lean(rs, path):
         ax.set_ylabel("ratio z")
         ax.set_xlabel("time (s)")
         ax.set_xlim(0, min(t[-1], 12.0))
-    for ax in axes[:, 0]:
-        ax.legend(loc="best", fontsize=7)
-    fig.suptitle("JVRC-1 on the 45° plates: the lean onto the hands, the QP's net force, the palms")
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    finish(fig, axes, "JVRC-1 on the 45° plates: the lean onto the hands, the QP's net force, the palms", path)
 
 
 MODES = {"diagnosis": diagnosis, "forces": forces, "lean": lean}

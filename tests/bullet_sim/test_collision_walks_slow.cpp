@@ -7,6 +7,7 @@
 // anti-windup ablation").
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "scenario_runs.hpp"
@@ -214,6 +215,24 @@ ScenarioRun runWithoutAntiWindup(const std::string& scenario, const std::string&
                          lambda);
 }
 
+/// The run's fall time (s); NaN, with a test failure, when it has no summary or did not fall.
+double fallTime(const ScenarioRun& run) {
+  if (run.summary.is_null() || !run.summary["fell"].get<bool>()) {
+    ADD_FAILURE() << "expected a fall: " << run.output;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return run.summary["fall_time"].get<double>();
+}
+
+/// The run's final CoM error (m); NaN, with a test failure, unless the scenario succeeded.
+double finalComErrorOfSuccess(const ScenarioRun& run) {
+  if (run.summary.is_null() || !run.summary["success"].get<bool>()) {
+    ADD_FAILURE() << "expected success: " << run.output;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return run.metric("final_com_error_xy");
+}
+
 // Section 5.3.1 in the scaffold (docs/control.md, "The anti-windup ablation"): without the
 // anti-windup at λ = 2 the walk finishes (0.8 cm measured), where the paper's became unstable.
 // The λ = 0.2 row falls at 10.6 s (WithoutTheAntiWindupAtLambdaPointTwoTheScaffoldWalkFalls).
@@ -230,10 +249,7 @@ TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaTwoTheScaffoldWalkStillFini
 // last second before the fall takes most of the test's 1.5 min of wall time: the QP fails on
 // hundreds of ticks and Ipopt answers each.
 TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaPointTwoTheScaffoldWalkFalls) {
-  const ScenarioRun low = runWithoutAntiWindup("scaffold_walk", "0.2");
-  ASSERT_FALSE(low.summary.is_null()) << low.output;
-  EXPECT_EQ(low.summary["fell"], true);
-  EXPECT_NEAR(low.summary["fall_time"].get<double>(), 10.6, 0.5);  // 10.62 s measured
+  EXPECT_NEAR(fallTime(runWithoutAntiWindup("scaffold_walk", "0.2")), 10.6, 0.5);  // 10.62 s
 }
 
 // Section 5.3.1 on the uneven tiles without the entrance (seed 1): without the anti-windup the
@@ -242,14 +258,8 @@ TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaPointTwoTheScaffoldWalkFall
 // (2.7 cm, realistic sensing). Before uneven_walk.yaml took the flat walk's swing-foot fix
 // (issue 12.7): 14.2 s, and finishing 7.4 cm off at λ = 2.
 TEST(CollisionWalksSlow, WithoutTheAntiWindupTheUnevenWalkFallsAtBothGains) {
-  const ScenarioRun low = runWithoutAntiWindup("uneven_walk", "0.2");
-  ASSERT_FALSE(low.summary.is_null()) << low.output;
-  EXPECT_EQ(low.summary["fell"], true);
-  EXPECT_LT(low.summary["fall_time"].get<double>(), 10.0);  // 6.8 s measured
-  const ScenarioRun high = runWithoutAntiWindup("uneven_walk", "2.0");
-  ASSERT_FALSE(high.summary.is_null()) << high.output;
-  EXPECT_EQ(high.summary["fell"], true);
-  EXPECT_GT(high.summary["fall_time"].get<double>(), 14.0);  // 17.4 s measured
+  EXPECT_LT(fallTime(runWithoutAntiWindup("uneven_walk", "0.2")), 10.0);  // 6.8 s measured
+  EXPECT_GT(fallTime(runWithoutAntiWindup("uneven_walk", "2.0")), 14.0);  // 17.4 s measured
 }
 
 // Section 5.3.1 on the flat floor (docs/control.md, "The anti-windup ablation"), the outcome
@@ -258,28 +268,16 @@ TEST(CollisionWalksSlow, WithoutTheAntiWindupTheUnevenWalkFallsAtBothGains) {
 // unstable) and 1.7 cm at λ = 0.2 (the paper's only success without it); before the fix λ = 0.2
 // missed the 5 cm criterion (7.6 cm).
 TEST(CollisionWalksSlow, WithoutTheAntiWindupTheFlatWalkFinishesAtBothGains) {
-  const ScenarioRun low = runWithoutAntiWindup("flat_walk", "0.2");
-  ASSERT_FALSE(low.summary.is_null()) << low.output;
-  EXPECT_EQ(low.summary["success"], true) << low.output;
-  EXPECT_LT(low.metric("final_com_error_xy"), 0.025);  // 1.7 cm measured
-  const ScenarioRun high = runWithoutAntiWindup("flat_walk", "2.0");
-  ASSERT_FALSE(high.summary.is_null()) << high.output;
-  EXPECT_EQ(high.summary["success"], true) << high.output;
-  EXPECT_LT(high.metric("final_com_error_xy"), 0.02);  // 1.3 cm measured
+  EXPECT_LT(finalComErrorOfSuccess(runWithoutAntiWindup("flat_walk", "0.2")), 0.025);  // 1.7 cm
+  EXPECT_LT(finalComErrorOfSuccess(runWithoutAntiWindup("flat_walk", "2.0")), 0.02);   // 1.3 cm
 }
 
 // Section 5.3.1 on the uneven floor through the entrance: without the anti-windup the walk falls
 // at both gains, as the paper's did (measured: 8.4 s at λ = 2, 12.2 s at λ = 0.2); with it, it
 // succeeds (EntranceWalkFinishesWhileTheUpperArmsHitThePosts).
 TEST(CollisionWalksSlow, WithoutTheAntiWindupTheEntranceWalkFallsAtBothGains) {
-  const ScenarioRun high = runWithoutAntiWindup("entrance_walk", "2.0");
-  ASSERT_FALSE(high.summary.is_null()) << high.output;
-  EXPECT_EQ(high.summary["fell"], true);
-  EXPECT_LT(high.summary["fall_time"].get<double>(), 11.0);  // 8.4 s measured
-  const ScenarioRun low = runWithoutAntiWindup("entrance_walk", "0.2");
-  ASSERT_FALSE(low.summary.is_null()) << low.output;
-  EXPECT_EQ(low.summary["fell"], true);
-  EXPECT_GT(low.summary["fall_time"].get<double>(), 10.0);  // 12.2 s measured
+  EXPECT_LT(fallTime(runWithoutAntiWindup("entrance_walk", "2.0")), 11.0);  // 8.4 s measured
+  EXPECT_GT(fallTime(runWithoutAntiWindup("entrance_walk", "0.2")), 10.0);  // 12.2 s measured
 }
 
 }  // namespace

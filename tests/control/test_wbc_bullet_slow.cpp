@@ -219,6 +219,18 @@ TEST(WbcBulletSlow, WithRealisticSensingTheSwingFootTracksItsPlan) {
                  ::testing::PrintToString(tracking.max_touchdown_pitch_error));
 }
 
+/// A re-planned walk (issue 10.5) ran to its end: no fall, the plan finished, the final CoM and the
+/// largest ZMP modification within the bounds (m); the final CoM error recorded for the report.
+void expectReplannedWalkFinished(const ScenarioRun& run, double max_com_error, double max_zmp_mod) {
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false);
+  EXPECT_EQ(run.metric("plan_finished"), 1.0);
+  EXPECT_LE(run.metric("final_com_error_xy"), max_com_error);
+  EXPECT_LE(run.metric("max_zmp_modification"), max_zmp_mod);
+  ::testing::Test::RecordProperty("final_com_error_xy",
+                                  ::testing::PrintToString(run.metric("final_com_error_xy")));
+}
+
 // Issue 10.5: with the centroidal reference re-planned for the plan clock the walk finishes and
 // the DCM balance no longer sees the hold's spurious error (ZMP modification 0.069 m at most,
 // against 0.090 m by default), and the walk ends 1.85 cm from the planned CoM (1.6 cm by
@@ -231,12 +243,7 @@ TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmE
                   kIdealPlant +
                       " --set controller.params.qp.time_limit_fraction=0"
                       " --set controller.params.transitions.centroidal_replan.enabled=true");
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);
-  RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+  expectReplannedWalkFinished(run, 0.025, 0.08);
 }
 
 // Issue 10.5: the re-plan with eq. 13 anchored at touchdown: the flat walk ends 1.19 cm from the
@@ -253,12 +260,7 @@ TEST(WbcBulletSlow, WithTheReplanAnchoredAtTouchdownTheFlatWalkEndsClosestToItsP
                       " --set controller.params.qp.time_limit_fraction=0"
                       " --set controller.params.transitions.centroidal_replan.enabled=true"
                       " --set controller.params.estimator.anchor=touchdown");
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.014);
-  EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
-  RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+  expectReplannedWalkFinished(run, 0.014, 0.08);
 }
 
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
