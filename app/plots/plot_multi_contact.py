@@ -17,7 +17,13 @@ directories of config/scenarios/multi_contact_walk_level.yaml:
   measured; each palm's rotation about its plate normal (true); each palm's vertical ratio,
   desired against measured.
 
-usage: /usr/bin/python3 app/plots/plot_multi_contact.py diagnosis|forces|lean OUT.png DIR[=LABEL] ...
+- palms OUT.png DIR=LABEL ...: one column per run of a 45° plate walk (JVRC-1, docs/control.md,
+  "JVRC-1 on the 45° plates: what turns the palms"), 0-4 s: each palm's torsion about its normal,
+  the QP's against the F/T's and against minus the wrist yaw joint's friction torque (the plant's
+  eq. 50); each palm's CoP across the palm (its local y), QP against F/T, with the polygon's
+  edges; each palm's true rotation about its normal and roll about its along-slope axis.
+
+usage: /usr/bin/python3 app/plots/plot_multi_contact.py diagnosis|forces|lean|palms OUT.png DIR[=LABEL] ...
 """
 import os
 import sys
@@ -142,7 +148,75 @@ def lean(rs, path):
     finish(fig, axes, "JVRC-1 on the 45° plates: the lean onto the hands, the QP's net force, the palms", path)
 
 
-MODES = {"diagnosis": diagnosis, "forces": forces, "lean": lean}
+# The joint whose axis is the palm's normal (JVRC-1: the fingertip palm lies on the wrist yaw axis,
+# 8.5 mm off it): its friction torque reaches the palm as torsion.
+WRIST_YAW = {"left_palm": "L_WRIST_Y", "right_palm": "R_WRIST_Y"}
+PALM_HALF_WIDTH = 0.0245  # m, the palm polygon's half-width across the plate (config/robots/jvrc1.yaml)
+
+
+def palm_frame_wrenches(c, palm, kind):
+    """Force and moment of `kind` (ref, meas) in the palm's own frame (its true orientation)."""
+    prefix = f"{palm}_wrench_{kind}_"
+    angles = [np.asarray(c[f"true_{palm}_{a}"]) for a in ("roll", "pitch", "yaw")]
+    f = np.stack([np.asarray(c[prefix + "f" + a]) for a in "xyz"], 1)
+    n = np.stack([np.asarray(c[prefix + "n" + a]) for a in "xyz"], 1)
+    rot = np.array([rotation(*(a[k] for a in angles)) for k in range(len(f))])
+    return np.einsum("kji,kj->ki", rot, f), np.einsum("kji,kj->ki", rot, n)
+
+
+def roll_about_slope(c, palm):
+    """The palm's rotation about its own x axis (along the slope) since t = 0 (rad)."""
+    angles = [np.asarray(c[f"true_{palm}_{a}"]) for a in ("roll", "pitch", "yaw")]
+    r0 = rotation(*(a[0] for a in angles))
+    out = np.empty(len(angles[0]))
+    for k in range(len(out)):
+        rel = r0.T @ rotation(*(a[k] for a in angles))
+        out[k] = np.arctan2(rel[2, 1], rel[2, 2])
+    return out
+
+
+def palms(rs, path):
+    fig, axes = plt.subplots(4, len(rs), figsize=(5.5 * len(rs), 11), sharex="col", squeeze=False)
+    for j, (label, _, c) in enumerate(rs):
+        t = np.asarray(c["time"])
+        for row, palm in enumerate(("left_palm", "right_palm")):
+            on = (np.asarray(c[palm + "_enabled"]) > 0.5) & (t > 0.05)
+            ax = axes[row, j]
+            for kind, name, width in (("ref", "QP", 1.5), ("meas", "F/T", 0.8)):
+                _, n = palm_frame_wrenches(c, palm, kind)
+                ax.plot(t, np.where(on, n[:, 2], np.nan), linewidth=width, label=f"torsion, {name}")
+            joint = "tau_friction_" + WRIST_YAW[palm]
+            if joint in c:
+                ax.plot(t, np.where(on, -np.asarray(c[joint]), np.nan), "--", linewidth=0.8,
+                        label=f"− friction of {WRIST_YAW[palm]} (plant)")
+            ax.set_ylim(-3.0, 3.0)
+            ax.set_ylabel(f"{palm} N·m")
+            if row == 0:
+                ax.set_title(label)
+        ax = axes[2, j]
+        for palm in ("left_palm", "right_palm"):
+            on = (np.asarray(c[palm + "_enabled"]) > 0.5) & (t > 0.05)
+            for kind, name, style in (("ref", "QP", "-"), ("meas", "F/T", ":")):
+                f, n = palm_frame_wrenches(c, palm, kind)
+                cop_y = n[:, 0] / np.maximum(f[:, 2], 1e-6)
+                ax.plot(t, np.where(on & (f[:, 2] > 5), 100 * cop_y, np.nan), style,
+                        label=f"{palm} CoP y, {name}")
+        for edge in (-PALM_HALF_WIDTH, PALM_HALF_WIDTH):
+            ax.axhline(100 * edge, color="k", linewidth=0.6, linestyle="--")
+        ax.set_ylim(-3.5, 3.5)
+        ax.set_ylabel("cm across the palm")
+        ax = axes[3, j]
+        for palm in ("left_palm", "right_palm"):
+            ax.plot(t, np.degrees(twist_about_normal(c, palm)), label=palm + " about its normal")
+            ax.plot(t, np.degrees(roll_about_slope(c, palm)), "--", label=palm + " roll (along-slope axis)")
+        ax.set_ylim(-10.0, 30.0)
+        ax.set_ylabel("deg (true)")
+        ax.set_xlabel("time (s)")
+        ax.set_xlim(0, min(t[-1], 4.0))
+    finish(fig, axes, "JVRC-1 on the 45° plates: what turns the fingertip palms (first cycle)", path)
+
+
+MODES = {"diagnosis": diagnosis, "forces": forces, "lean": lean, "palms": palms}
 
 
 def main(argv):

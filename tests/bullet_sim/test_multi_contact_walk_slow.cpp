@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "scenario_runs.hpp"
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "mcid/config/paths.hpp"
@@ -176,17 +177,135 @@ TEST(MultiContactWalkSlow, DISABLED_WalksOnThe45DegreePlates) {
   expectTheWalkSucceeds(run);
 }
 
+// What a JVRC-1 palm carries on a 45° plate, per tick: the torsion about its normal, and its CoP
+// across the palm (its local y, m), in the palm's true frame, from the QP's (`ref`) or the F/T's
+// (`meas`) wrench about the anchor (the palm frame's origin: no local-CoP offset in the plan).
+struct PalmLoad {
+  std::vector<double> torsion, cop_y;
+};
+
+PalmLoad palmLoad(const RunLog& log, const std::string& palm, const std::string& kind) {
+  PalmLoad out;
+  const std::string w = palm + "_wrench_" + kind + "_";
+  for (std::size_t k = 0; k < log.rows(); ++k) {
+    const Eigen::Matrix3d R =
+        (Eigen::AngleAxisd(log["true_" + palm + "_yaw"][k], Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(log["true_" + palm + "_pitch"][k], Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(log["true_" + palm + "_roll"][k], Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
+    const Eigen::Vector3d f =
+        R.transpose() * Eigen::Vector3d(log[w + "fx"][k], log[w + "fy"][k], log[w + "fz"][k]);
+    const Eigen::Vector3d n =
+        R.transpose() * Eigen::Vector3d(log[w + "nx"][k], log[w + "ny"][k], log[w + "nz"][k]);
+    out.torsion.push_back(n.z());
+    out.cop_y.push_back(f.z() > 5.0 ? n.x() / f.z() : 0.0);
+  }
+  return out;
+}
+
+// Issue 11.1 on JVRC-1, the diagnosis of what turns the fingertip palms on the 45° plates
+// (docs/control.md, "JVRC-1 on the 45° plates: what turns the palms"), over the first unloading
+// of LF and its move (1.0-3.5 s) of jvrc1/multi_contact_walk_high.yaml on the ideal plant:
+// 1. At Table 2's local-CoP weight (10) the QP buys palm torsion by putting each palm's CoP on its
+//    polygon's edge (measured 2.43-2.45 of 2.45 cm at 1.0-1.5 s).
+// 2. At the scenario's 1e4 the QP plans no torsion (≤ 0.04 N·m), yet the F/T measures 1.2-1.3
+//    N·m: minus the friction torque of the wrist yaw joint, whose axis is the palm's normal
+//    (rms difference 0.02-0.04 N·m), and the palm rolls its CoP 1.8-2.4 cm off the QP's.
+// 3. With the arms' joint friction off (a diagnosis scenario) the palms carry what the QP plans
+//    (torsion within 0.011 N·m rms, CoP within 2.2 mm rms) and turn ≤ 6 mrad.
+TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
+  const std::vector<std::pair<std::string, std::string>> palms{{"left_palm", "L_WRIST_Y"},
+                                                               {"right_palm", "R_WRIST_Y"}};
+  auto window = [](const RunLog& log, double from, double to) {
+    std::vector<std::size_t> rows;
+    for (std::size_t k = 0; k < log.rows(); ++k)
+      if (log["time"][k] >= from && log["time"][k] < to) rows.push_back(k);
+    return rows;
+  };
+  {
+    const ScenarioRun run =
+        runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_palms_table2",
+                    "--set duration=1.6 --set controller.params.tasks.hands.local_cop.weight=10"
+                    " --set controller.params.qp.contact_acceleration_bound=0 " +
+                        kIdealPlant);
+    ASSERT_EQ(run.exit_code, 1) << run.output;  // the plan does not finish in 1.6 s
+    const RunLog log = run.log();
+    for (const auto& [palm, joint] : palms) {
+      const PalmLoad qp = palmLoad(log, palm, "ref");
+      double smallest = 1.0;
+      for (std::size_t k : window(log, 1.0, 1.5))
+        smallest = std::min(smallest, std::abs(qp.cop_y[k]));
+      std::printf("%s, local CoP weight 10: the QP's CoP |y| >= %.4f m at 1.0-1.5 s\n",
+                  palm.c_str(), smallest);
+      EXPECT_GT(smallest, 0.0235) << palm << ": the QP's CoP is not on the polygon's edge (0.0245)";
+    }
+  }
+  {
+    const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_palms",
+                                        "--set duration=3.5 " + kIdealPlant);
+    ASSERT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_FALSE(run.summary["fell"].get<bool>());
+    const RunLog log = run.log();
+    const auto rows = window(log, 1.0, 3.5);
+    for (const auto& [palm, joint] : palms) {
+      const PalmLoad qp = palmLoad(log, palm, "ref"), ft = palmLoad(log, palm, "meas");
+      const auto& friction = log["tau_friction_" + joint];
+      double planned = 0.0, measured = 0.0, gap = 0.0, cop_gap = 0.0;
+      for (std::size_t k : rows) {
+        planned = std::max(planned, std::abs(qp.torsion[k]));
+        measured += ft.torsion[k] / static_cast<double>(rows.size());
+        gap += std::pow(ft.torsion[k] + friction[k], 2) / static_cast<double>(rows.size());
+        cop_gap += std::pow(ft.cop_y[k] - qp.cop_y[k], 2) / static_cast<double>(rows.size());
+      }
+      std::printf(
+          "%s: QP torsion <= %.3f N·m, F/T %.3f N·m, rms(F/T + friction) %.3f N·m, "
+          "rms CoP gap %.4f m\n",
+          palm.c_str(), planned, measured, std::sqrt(gap), std::sqrt(cop_gap));
+      SCOPED_TRACE(palm);
+      EXPECT_LT(planned, 0.08);              // measured 0.04 N·m
+      EXPECT_GT(measured, 0.9);              // measured 1.21-1.27 N·m
+      EXPECT_LT(std::sqrt(gap), 0.1);        // measured 0.022-0.039 N·m
+      EXPECT_GT(std::sqrt(cop_gap), 0.015);  // measured 2.4-2.7 cm
+    }
+  }
+  {
+    const ScenarioRun run =
+        runScenario("jvrc1/multi_contact_walk_high_arm_friction_off.yaml",
+                    "jvrc1_palms_frictionless_arms", "--set duration=3.5 " + kIdealPlant);
+    ASSERT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_FALSE(run.summary["fell"].get<bool>());
+    const RunLog log = run.log();
+    const auto rows = window(log, 1.0, 3.5);
+    for (const auto& [palm, joint] : palms) {
+      const PalmLoad qp = palmLoad(log, palm, "ref"), ft = palmLoad(log, palm, "meas");
+      double gap = 0.0, cop_gap = 0.0;
+      for (std::size_t k : rows) {
+        gap += std::pow(ft.torsion[k] - qp.torsion[k], 2) / static_cast<double>(rows.size());
+        cop_gap += std::pow(ft.cop_y[k] - qp.cop_y[k], 2) / static_cast<double>(rows.size());
+      }
+      std::printf("%s, arms frictionless: rms torsion gap %.4f N·m, rms CoP gap %.4f m\n",
+                  palm.c_str(), std::sqrt(gap), std::sqrt(cop_gap));
+      SCOPED_TRACE(palm);
+      EXPECT_LT(std::sqrt(gap), 0.05);       // measured 0.000-0.011 N·m
+      EXPECT_LT(std::sqrt(cop_gap), 0.005);  // measured 1.7-2.2 mm
+      const double yaw0 = log["true_" + palm + "_yaw"][0];
+      for (std::size_t k = 0; k < rows.back(); ++k)
+        ASSERT_LT(std::abs(log["true_" + palm + "_yaw"][k] - yaw0), 0.02)
+            << "t = " << log["time"][k];
+    }
+  }
+}
+
 // The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback (OPEN, disabled until it
-// passes): with the robot config's sensing it falls at 7.05 s (seeds 1-4: 5.6-7.1 s; 11.6 s on
-// the ideal plant). Measured (docs/control.md, "JVRC-1 on the 45° plates: the closed chain's CoM
-// mobility"): at 0.80 m the four-contact chain nearly locks the CoM's forward motion (mobility
-// 0.016-0.052 against TALOS's 0.10 on the level plates), so the plan's lean onto the hands is not
-// realised; with the plates at 0.90 m (jvrc1/multi_contact_walk_high.yaml, mobility 0.083) the
-// CoM follows the lean, but the fingertip palms turn about the plate normal from LF's first
-// unloading (1.0-1.25 s) and slide, and it falls at 11.8 s (ideal plant; 3.9-8.0 s with
-// realistic sensing). Open: a palm contact that holds the torsion.
+// passes), on the 0.90 m plates (jvrc1/multi_contact_walk_high.yaml; at 0.80 m the four-contact
+// chain nearly locks the CoM's forward lean, docs/control.md "the closed chain's CoM mobility").
+// With the hands' local CoP at 1e4 and the contact-acceleration rows at 0.2 (session 6) it falls
+// at 24.7 s on the ideal plant and at 8.7 / 7.8 / 20.2 / 8.5 s (seeds 1-4) with the robot
+// config's sensing. Open: Table 1's friction in the arms' joints reaches the fingertip palms as
+// unplanned torsion and roll (JvrcPalmTorsionIsTheWristYawFriction; docs/control.md "what turns
+// the palms"), and, with the arms' friction off, the second cycle's LH move stops short (20.9 s).
 TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
-  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact");
+  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_multi_contact");
   expectTheWalkSucceeds(run, "jvrc1.yaml");
 }
 

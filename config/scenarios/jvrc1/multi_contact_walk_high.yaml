@@ -8,6 +8,12 @@
 # the start is symmetric with bent elbows (0.083) and on the ideal plant the CoM follows the
 # lean within 5 mm for 9 s; the palms then turn about the plate normal and slide.
 # docs/control.md, "JVRC-1 on the 45° plates: the closed chain's CoM mobility".
+# Two changes to the preset, from the palms' diagnosis (docs/control.md, "JVRC-1 on the 45°
+# plates: what turns the palms"): (1) hands.local_cop.weight 1e4 (Table 2: 10): at 10 the QP puts
+# each fingertip palm's CoP on its polygon's edge (2.4 of 2.45 cm) to buy torsion, which the
+# fingertips cannot hold (the palm rolls onto its other edge); (2) qp.contact_acceleration_bound
+# 0.2 (issue 11.3's rows, default 0): the QP no longer buys CoM acceleration with contact
+# accelerations the closed chain cannot make. Ideal plant: falls at 24.7 s instead of 11.8 s.
 name: jvrc1_multi_contact_walk_high
 robot: ../../robots/jvrc1.yaml
 world: ../../worlds/jvrc1/guardrail_padded_high.yaml
@@ -18,6 +24,8 @@ controller:
     tasks:
       base: {orientation: start}
       chest: {orientation: start, frame: WAIST_R_S}   # JVRC-1's chest link
+      hands: {local_cop: {weight: 1.0e4}}   # change (1) above
+    qp: {contact_acceleration_bound: 0.2}   # change (2) above
   plan: ../../plans/jvrc1_multi_contact_high.yaml
   plan_first_phase: 1
 duration: 34.0   # the plan from its second phase: 33.5 s
