@@ -296,6 +296,51 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
   }
 }
 
+// Issue 11.1 on JVRC-1: Table 1's stiction freezes the wrist in the hands' swings, as it froze
+// TALOS's swinging ankle (docs/control.md, "what turns the palms", item 3). In the first cycle's
+// RH move (plan phase 6, 7.4-8.9 s of jvrc1/multi_contact_walk_high.yaml, ideal plant) the
+// wrist's three joints (ELBOW_Y, WRIST_R, WRIST_Y) do not move (measured ≤ 0.003 rad) under
+// commands of 0.5-1.9 N·m against their 5 N·m stiction, and the palm ends its swing 7.4 cm off its
+// target; with the arms' friction off they move 0.07-0.37 rad and the palm ends 2.2 cm off.
+TEST(MultiContactWalkSlow, JvrcWristsStickInTheHandsSwings) {
+  struct Swing {
+    double wrist_motion = 0.0;  ///< the largest |q_end − q_start| of the three wrist joints, rad
+    double end_error = 0.0;     ///< the palm's distance to its target at the swing's end, m
+  };
+  auto rightHandSwing = [](const std::string& file, const std::string& tag) {
+    const ScenarioRun run = runScenario(file, tag, "--set duration=9.0 " + kIdealPlant);
+    EXPECT_EQ(run.exit_code, 1) << run.output;  // the plan does not finish in 9 s
+    EXPECT_FALSE(run.summary["fell"].get<bool>());
+    const RunLog log = run.log();
+    std::vector<std::size_t> rows;
+    for (std::size_t k = 0; k < log.rows(); ++k)
+      if (log["plan_phase"][k] == 6.0 && log["right_palm_enabled"][k] < 0.5) rows.push_back(k);
+    Swing s;
+    if (rows.size() < 500) {
+      ADD_FAILURE() << file << ": no RH swing in plan phase 6";
+      return s;
+    }
+    for (const std::string joint : {"R_ELBOW_Y", "R_WRIST_R", "R_WRIST_Y"})
+      s.wrist_motion = std::max(s.wrist_motion, std::abs(log["q_" + joint][rows.back()] -
+                                                         log["q_" + joint][rows.front()]));
+    const std::size_t k = rows.back();
+    s.end_error =
+        std::sqrt(std::pow(log["true_right_palm_x"][k] - log["right_palm_pos_des_x"][k], 2) +
+                  std::pow(log["true_right_palm_y"][k] - log["right_palm_pos_des_y"][k], 2) +
+                  std::pow(log["true_right_palm_z"][k] - log["right_palm_pos_des_z"][k], 2));
+    std::printf("%s: wrist joints move <= %.4f rad, the palm ends %.4f m off\n", file.c_str(),
+                s.wrist_motion, s.end_error);
+    return s;
+  };
+  const Swing with = rightHandSwing("jvrc1/multi_contact_walk_high.yaml", "jvrc1_swing");
+  EXPECT_LT(with.wrist_motion, 0.01);
+  EXPECT_GT(with.end_error, 0.05);
+  const Swing without = rightHandSwing("jvrc1/multi_contact_walk_high_arm_friction_off.yaml",
+                                       "jvrc1_swing_frictionless_arms");
+  EXPECT_GT(without.wrist_motion, 0.1);
+  EXPECT_LT(without.end_error, 0.03);
+}
+
 // The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback (OPEN, disabled until it
 // passes), on the 0.90 m plates (jvrc1/multi_contact_walk_high.yaml; at 0.80 m the four-contact
 // chain nearly locks the CoM's forward lean, docs/control.md "the closed chain's CoM mobility").
@@ -303,7 +348,8 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
 // at 24.7 s on the ideal plant and at 8.7 / 7.8 / 20.2 / 8.5 s (seeds 1-4) with the robot
 // config's sensing. Open: Table 1's friction in the arms' joints reaches the fingertip palms as
 // unplanned torsion and roll (JvrcPalmTorsionIsTheWristYawFriction; docs/control.md "what turns
-// the palms"), and, with the arms' friction off, the second cycle's LH move stops short (20.9 s).
+// the palms") and freezes the wrist in the hands' swings (JvrcWristsStickInTheHandsSwings); with
+// the arms' friction off it falls at 20.9 s (not yet diagnosed).
 TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_multi_contact");
   expectTheWalkSucceeds(run, "jvrc1.yaml");
