@@ -349,7 +349,7 @@ TEST(MultiContactWalkSlow, JvrcWristsStickInTheHandsSwings) {
 // config's sensing. Open: Table 1's friction in the arms' joints reaches the fingertip palms as
 // unplanned torsion and roll (JvrcPalmTorsionIsTheWristYawFriction; docs/control.md "what turns
 // the palms") and freezes the wrist in the hands' swings (JvrcWristsStickInTheHandsSwings); with
-// the arms' friction off it falls at 20.9 s (not yet diagnosed).
+// the arms' friction off it falls at 20.9 s (a late palm touchdown; the frictionless wrist spins).
 TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_multi_contact");
   expectTheWalkSucceeds(run, "jvrc1.yaml");
