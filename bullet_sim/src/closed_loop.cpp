@@ -71,6 +71,8 @@ void ClosedLoop::registerPlantSignals() {
   for (const auto& surface : robot.surfaces) surfaces.push_back(surface.name);
   registry_.addVector("contact", s.surface_contact.data(), static_cast<int>(surfaces.size()),
                       surfaces);
+  registry_.addVector("contact_points", s.surface_contact_points.data(),
+                      static_cast<int>(surfaces.size()), surfaces);
   registry_.addVector("true_com", true_com_.data(), 3, {"x", "y", "z"});
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
     registry_.addVector("true_" + surfaces[i],

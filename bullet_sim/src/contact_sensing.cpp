@@ -16,6 +16,7 @@ void ContactSensing::sense(btDispatcher& dispatcher,
   for (auto& w : body_wrench) w.setZero();
   std::fill(body_touches_ground.begin(), body_touches_ground.end(), 0);
   std::fill(surface_in_contact.begin(), surface_in_contact.end(), 0);
+  std::fill(surface_points.begin(), surface_points.end(), 0);
   for (auto& f : unexpected_force) f.setZero();
   for (auto& p : unexpected_point) p.setZero();
   std::fill(unexpected_box.begin(), unexpected_box.end(), -1);
@@ -52,6 +53,7 @@ void ContactSensing::sense(btDispatcher& dispatcher,
             surfaces[s].pose.rotation.transpose() * (p - surfaces[s].pose.translation);
         if (std::abs(local.z()) <= surface_tolerance) {
           surface_in_contact[s] = 1;
+          ++surface_points[s];
           explained = explained || surfaces[s].expected;
         }
       }

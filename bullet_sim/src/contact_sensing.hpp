@@ -30,6 +30,7 @@ class ContactSensing {
       : body_wrench(static_cast<std::size_t>(body_count)),
         body_touches_ground(static_cast<std::size_t>(body_count), 0),
         surface_in_contact(static_cast<std::size_t>(surface_count), 0),
+        surface_points(static_cast<std::size_t>(surface_count), 0),
         unexpected_force(static_cast<std::size_t>(body_count), Eigen::Vector3d::Zero()),
         unexpected_point(static_cast<std::size_t>(body_count), Eigen::Vector3d::Zero()),
         unexpected_box(static_cast<std::size_t>(body_count), -1),
@@ -48,6 +49,7 @@ class ContactSensing {
   std::vector<Vector6d> body_wrench;  ///< [f; n about the world origin], world frame, N and N·m
   std::vector<char> body_touches_ground;  ///< pressed against a `ground` box in the last step
   std::vector<char> surface_in_contact;   ///< per RobotConfig surface
+  std::vector<int> surface_points;        ///< per surface: loaded contact points in the last step
   /// Per body: the force (world, N) of its contact points that lie on no expected surface of it,
   /// their force-weighted point of application, the world box of the strongest (-1: none) and
   /// the sum of the points' |f| (N).

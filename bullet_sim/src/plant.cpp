@@ -102,6 +102,7 @@ struct Plant::Impl {
     state.joint_torque.setZero(nj);
     state.friction_torque.setZero(nj);
     state.surface_contact.setZero(static_cast<Eigen::Index>(r.surfaces.size()));
+    state.surface_contact_points.setZero(static_cast<Eigen::Index>(r.surfaces.size()));
     state.surface_wrench.assign(r.surfaces.size(), Vector6d::Zero());
     const auto bodies = static_cast<std::size_t>(m.bodyCount());
     state.unexpected_force.assign(bodies, Eigen::Vector3d::Zero());
@@ -239,6 +240,7 @@ void Plant::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   p.state.joint_torque.setZero();
   p.state.friction_torque.setZero();
   p.state.surface_contact.setZero();
+  p.state.surface_contact_points.setZero();
   for (auto& w : p.state.surface_wrench) w.setZero();
   p.state.clamped_joints = 0;
   p.state.foreign_ground_contact = -1;
@@ -305,6 +307,7 @@ void Plant::step() {
   }
   for (std::size_t s = 0; s < p.surfaces.size(); ++s) {
     p.state.surface_contact[static_cast<Eigen::Index>(s)] = p.contacts.surface_in_contact[s];
+    p.state.surface_contact_points[static_cast<Eigen::Index>(s)] = p.contacts.surface_points[s];
     const Vector6d& W = p.contacts.body_wrench[static_cast<std::size_t>(p.surfaces[s].body)];
     Vector6d& out = p.state.surface_wrench[s];
     out.head<3>() = W.head<3>();

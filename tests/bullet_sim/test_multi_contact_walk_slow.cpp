@@ -203,16 +203,30 @@ PalmLoad palmLoad(const RunLog& log, const std::string& palm, const std::string&
   return out;
 }
 
+// The median of a logged column over rows.
+double medianOver(const RunLog& log,
+                  const std::string& column,
+                  const std::vector<std::size_t>& rows) {
+  std::vector<double> v;
+  for (std::size_t k : rows) v.push_back(log[column][k]);
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 // Issue 11.1 on JVRC-1, the diagnosis of what turns the fingertip palms on the 45° plates
 // (docs/control.md, "JVRC-1 on the 45° plates: what turns the palms"), over the first unloading
 // of LF and its move (1.0-3.5 s) of jvrc1/multi_contact_walk_high.yaml on the ideal plant:
 // 1. At Table 2's local-CoP weight (10) the QP buys palm torsion by putting each palm's CoP on its
-//    polygon's edge (measured 2.43-2.45 of 2.45 cm at 1.0-1.5 s).
+//    polygon's edge (measured 2.43-2.45 of 2.45 cm at 1.0-1.5 s); from 1.3 s the left palm rests
+//    on its thumb alone (the plant's loaded contact points: 2, from 8-9 before).
 // 2. At the scenario's 1e4 the QP plans no torsion (≤ 0.04 N·m), yet the F/T measures 1.2-1.3
 //    N·m: minus the friction torque of the wrist yaw joint, whose axis is the palm's normal
-//    (rms difference 0.02-0.04 N·m), and the palm rolls its CoP 1.8-2.4 cm off the QP's.
+//    (rms difference 0.02-0.04 N·m), and the palm rolls its CoP 1.8-2.4 cm off the QP's (the left
+//    palm on 2 loaded points from 1.3 s).
 // 3. With the arms' joint friction off (a diagnosis scenario) the palms carry what the QP plans
-//    (torsion within 0.011 N·m rms, CoP within 2.2 mm rms) and turn ≤ 6 mrad.
+//    (torsion within 0.011 N·m rms, CoP within 2.2 mm rms), turn ≤ 6 mrad and stay on 6 / 9
+//    loaded points.
 TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
   const std::vector<std::pair<std::string, std::string>> palms{{"left_palm", "L_WRIST_Y"},
                                                                {"right_palm", "R_WRIST_Y"}};
@@ -239,6 +253,8 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
                   palm.c_str(), smallest);
       EXPECT_GT(smallest, 0.0235) << palm << ": the QP's CoP is not on the polygon's edge (0.0245)";
     }
+    EXPECT_GE(medianOver(log, "contact_points_left_palm", window(log, 0.3, 1.0)), 6.0);
+    EXPECT_LE(medianOver(log, "contact_points_left_palm", window(log, 1.3, 1.6)), 3.0);
   }
   {
     const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_palms",
@@ -267,6 +283,7 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
       EXPECT_LT(std::sqrt(gap), 0.1);        // measured 0.022-0.039 N·m
       EXPECT_GT(std::sqrt(cop_gap), 0.015);  // measured 2.4-2.7 cm
     }
+    EXPECT_LE(medianOver(log, "contact_points_left_palm", window(log, 1.5, 3.5)), 3.0);
   }
   {
     const ScenarioRun run =
@@ -288,6 +305,8 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
       SCOPED_TRACE(palm);
       EXPECT_LT(std::sqrt(gap), 0.05);       // measured 0.000-0.011 N·m
       EXPECT_LT(std::sqrt(cop_gap), 0.005);  // measured 1.7-2.2 mm
+      for (std::size_t k : rows)
+        ASSERT_GE(log["contact_points_" + palm][k], 5.0) << "t = " << log["time"][k];
       const double yaw0 = log["true_" + palm + "_yaw"][0];
       for (std::size_t k = 0; k < rows.back(); ++k)
         ASSERT_LT(std::abs(log["true_" + palm + "_yaw"][k] - yaw0), 0.02)

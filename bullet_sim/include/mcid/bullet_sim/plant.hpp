@@ -53,6 +53,9 @@ struct PlantState {
   Eigen::VectorXd joint_torque;     ///< applied torques after clamping, model joint order
   Eigen::VectorXd friction_torque;  ///< eq. 50 torque that acted on each joint (opposes motion)
   Eigen::VectorXd surface_contact;  ///< per RobotConfig surface: 1 in contact, 0 not
+  /// Per surface: how many contact points (Bullet manifold points with a positive normal impulse)
+  /// carried it in the last step: the plant's real support, against the surface's polygon.
+  Eigen::VectorXd surface_contact_points;
   std::vector<Vector6d>
       surface_wrench;      ///< per surface: [f; n about the surface frame origin], world axes
   int clamped_joints = 0;  ///< commands beyond the effort limit (or non-finite) in the last command
