@@ -1,6 +1,9 @@
 # Whole-body controller preset for bipedal locomotion: Table 2's "Bipedal" column, section 5's
-# torque-law gain K = 2 diag(M) and anti-windup parameters. Every key is optional (defaults are
-# the same values); see docs/control.md for each one and for the TALOS retuning.
+# torque-law gain K = 2 diag(M) and anti-windup parameters, with docs/control.md's TALOS
+# retuning (K's rotor inertia) and, since issue 10.5, the centroidal re-plan and eq. 13 anchored
+# at touchdown. The walking scenarios add 12.7's swing-foot fix (flat_walk.yaml): in the preset it
+# costs the stands (docs/control.md, "The centroidal reference under the plan clock"). Every key
+# is optional (the code's defaults are Table 2's / the paper's values); see docs/control.md.
 preset: bipedal
 tasks:
   posture: {kp: 800, kd: 200, weight: 10, target: start}  # q; target: start or default                                  # q
@@ -35,15 +38,15 @@ anti_windup:                                                                # eq
   rescale_velocity_error: true
 # Not in the paper (see docs/control.md); listed so that `--set controller.params.<key>` reaches them.
 dcm: {enabled: true, poles: [3.0, 4.0, 20.0], zmp_response_rate: 25.0, integral_limit: 0.05, max_zmp_modification: 0.10}
-estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, yaw: plan, anchor: planned, accelerometer_calibration_time: 0}  # tilt observer gains (ref. [20]); base yaw: plan or gyro; eq. 13 anchor: planned or touchdown; IMU calibration: docs/bullet_sim.md
+estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, yaw: plan, anchor: touchdown, accelerometer_calibration_time: 0}  # tilt observer gains (ref. [20]); base yaw: plan or gyro; eq. 13 anchor: planned (the paper) or touchdown (issue 10.5); IMU calibration: docs/bullet_sim.md
 joint_limits: {position_margin: 0.02, position_horizon: 0.1, velocity_horizon: 0.02, velocity_fraction: 1.0}
 self_collision: {pairs: [], influence_distance: 0.08, safety_distance: 0.02, damping: 1.0, horizon: 0.02}
 qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_iterations: 1000, time_limit_us: 0, time_limit_fraction: 0.5, secondary_min_us: 1000, ipopt_tolerance: 1.0e-6}  # budget of the chain: time_limit_us, or this fraction of the control period (0: none); Ipopt (fallback, its tolerance) starts only with secondary_min_us left
 # transitions.centroidal_replan (issue 10.5, docs/control.md "The centroidal reference under the plan
-# clock"): off, the plan sampled at plan time; on, a pendulum re-planned every tick for the clock.
-# Off by default: with it (and estimator.anchor: touchdown) every bipedal walk but the entrance ends
-# closer to its plan, but the late landings make the walk sensitive (docs/control.md's table).
-transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: false, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0}}
+# clock"): on, the CoM reference is a pendulum re-planned every tick for the plan clock's rate, so
+# c, c', c'' and the DCM reference stay consistent through holds and catch-ups; off, the plan
+# sampled at plan time with its unscaled velocity (a spurious DCM error of c'/omega at each hold).
+transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0}}
 safety: {decay_time: 0.2, joint_damping: 20.0}
 measurement_check: {position_margin: 0.2, velocity_factor: 3.0, max_force: 1.0e4, max_torque: 2.0e3, max_acceleration: 200.0, max_angular_velocity: 30.0, max_time_step: 0.05}
 torque_limit_fraction: 1.0

@@ -14,10 +14,17 @@ controller:
   preset: bipedal
   plan: ../plans/bipedal_walk.yaml
   params:
-    # Eq. 13 anchored at touchdown and the yaw from the gyro, as in uneven_walk.yaml: with the
-    # paper's estimator the post hits turn the robot by 5 deg unseen and it falls at 10.5 s
-    # (docs/control.md, "The entrance walk").
-    estimator: {anchor: touchdown, yaw: gyro}
+    # The yaw from the gyro, as in uneven_walk.yaml (eq. 13 anchored at touchdown is the
+    # preset's): with the paper's estimator the post hits turn the robot by 5 deg unseen and it
+    # falls at 10.5 s (docs/control.md, "The entrance walk").
+    estimator: {yaw: gyro}
+    # The plan-time centroidal reference, not the preset's re-plan (issue 10.5, docs/control.md
+    # "The centroidal reference under the plan clock"): with the re-plan 2-4 of the 6 runs with
+    # 0-0.01 deg of initial yaw fall at 12.5-13.1 s (with or without the flat walk's swing-foot
+    # fix and the uneven walk's descending late landings): after the post hits the lateral DCM
+    # error swings with growing amplitude over the next two steps, the ZMP modification at its
+    # bound. With the plan-time reference 6 of 6 finish. Open.
+    transitions: {centroidal_replan: {enabled: false}}
     # The paper's self-collision constraint (section 3.3.4) for the pairs these walks bring close:
     # an arm pushed in by a guardrail or a post must not hit the torso or a leg.
     self_collision:

@@ -15,13 +15,13 @@ controller:
   preset: bipedal
   plan: ../plans/bipedal_walk.yaml
   params:
-    # Eq. 13 anchors the base on the contacts' horizontal positions at touchdown, not on the
-    # plan's (docs/control.md, "Where the walks fail"): after an arm hits a guardrail the swing
-    # foot lands 2-5 cm off its plan, and with the paper's planned anchors the base estimate
-    # jumps by as much at each such touchdown (17 cm sideways by 11 s, and a fall).
+    # Eq. 13 anchored at touchdown (the preset's since issue 10.5) matters here most: after an
+    # arm hits a guardrail the swing foot lands 2-5 cm off its plan, and with the paper's planned
+    # anchors the base estimate jumps by as much at each such touchdown (17 cm sideways by 11 s,
+    # and a fall; docs/control.md, "Where the walks fail").
     # The base yaw from the gyro, as in uneven_walk.yaml and entrance_walk.yaml: the hits turn
     # the robot, which the plan's yaw does not see (3 of 6 perturbed runs finish, 1 of 6 with it).
-    estimator: {anchor: touchdown, yaw: gyro}
+    estimator: {yaw: gyro}
     # Eq. 27's bound on the base's angular integral term, sized to TALOS in Bullet: with the
     # paper's 5 deg/s^2 it is 1.4-1.7 N.m, below the 7-8 N.m (median) of unmodelled wrench that
     # the joints' friction puts on the base, so the base's angular rows set eq. 28's epsilon on
@@ -31,6 +31,10 @@ controller:
     # 6 of 6 runs). 25 deg/s^2 puts the bound at that median (docs/control.md, "The scaffold
     # walk": heel-strike pitch within 0.06 rad of flat, no catch-up, 6 of 6 runs succeed).
     anti_windup: {max_base_angular_acceleration_deg: [25, 25, 25]}
+    # The flat walk's feet (issue 12.7, flat_walk.yaml): with them and the preset's centroidal
+    # re-plan the walk ends 0.2-0.3 cm from its plan at 4 initial yaws, against 0.3-0.4 cm with
+    # the preset's feet (docs/control.md, "The centroidal reference under the plan clock").
+    tasks: {feet: {pose: {kp: 1000, kd: 100, weight: 10000}}}
     # The paper's self-collision constraint (section 3.3.4) for the pairs these walks bring close:
     # an arm pushed in by a guardrail or a post must not hit the torso or a leg.
     self_collision:

@@ -14,8 +14,8 @@ controller:
     # The base yaw integrated from the gyro instead of the plan's (a deviation from the paper,
     # which merges the desired yaw; docs/control.md, "The uneven floor"): the tiles turn the
     # robot by 1-4 deg, which the plan's yaw does not see (6 of seeds 1-10 finished with the
-    # plan's yaw). Eq. 13 keeps the paper's planned anchors (with `anchor: touchdown` too, seed 2
-    # finishes and seed 1 falls).
+    # plan's yaw). Eq. 13's anchors and the centroidal re-plan are the preset's (touchdown, on;
+    # issue 10.5; docs/control.md, "The centroidal reference under the plan clock").
     estimator: {yaw: gyro}
     # A late landing keeps descending while the plan clock holds (section 5.1's enlarged phase):
     # a swing foot that trails its plan over a low tile is still 1-2 cm up when the 0.2 s hold

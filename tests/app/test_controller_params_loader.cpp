@@ -112,10 +112,21 @@ TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
             std::string::npos);
 }
 
-// Eq. 13's contact anchors: the paper's planned positions by default, touchdown on request.
+// Eq. 13's contact anchors: the paper's planned positions by default (the code's and the
+// multi-contact preset's), touchdown on request and in the bipedal preset, which also re-plans
+// the centroidal reference for the plan clock (issue 10.5; docs/control.md).
 TEST(ControllerParamsLoader, EstimatorAnchor) {
-  EXPECT_EQ(config::loadControllerParams(config::controllerPresetPath("bipedal")).estimator.anchor,
-            ContactAnchor::kPlanned);
+  const ControllerParams bipedal =
+      config::loadControllerParams(config::controllerPresetPath("bipedal"));
+  EXPECT_EQ(bipedal.estimator.anchor, ContactAnchor::kTouchdown);
+  EXPECT_TRUE(bipedal.transitions.centroidal_replan.enabled);
+  const ControllerParams multi_contact =
+      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
+  EXPECT_EQ(multi_contact.estimator.anchor, ContactAnchor::kPlanned);
+  EXPECT_FALSE(multi_contact.transitions.centroidal_replan.enabled);
+  EXPECT_EQ(
+      config::loadControllerParams(writeTempFile("default.yaml", "preset: x\n")).estimator.anchor,
+      ContactAnchor::kPlanned);
   const ControllerParams p =
       config::loadControllerParams(writeTempFile("anchor.yaml", "estimator: {anchor: touchdown}"));
   EXPECT_EQ(p.estimator.anchor, ContactAnchor::kTouchdown);

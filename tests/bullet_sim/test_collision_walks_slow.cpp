@@ -1,7 +1,7 @@
 // The walks of section 5.1 b, c through `mcid run` (label slow): the uneven floor on seeds 1, 2
 // and 6 finishes; in the scaffold the arms meet the guardrails (the paper's Figure 4) and the
 // summary and the log report it; the hits amplify a tiny perturbation of the scaffold walk where
-// the flat walk does not, but no longer past a centimetre; the scaffold walk finishes on perturbed
+// the flat walk does not, but only in the walk's timing; the scaffold walk finishes on perturbed
 // runs; the entrance walk finishes while the upper arms hit the posts; section 5.3.1's ablation
 // in the scaffold and over the uneven floor (docs/control.md, "The scaffold walk", "The
 // anti-windup ablation").
@@ -27,24 +27,26 @@ void expectUnevenSeedFinishes(const std::string& seed) {
   EXPECT_EQ(run.summary["success"], true);
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  // The criterion is 5 cm; seeds 1-10 measure 1.4-2.2 cm since the swing-foot fix (README).
-  EXPECT_LT(run.metric("final_com_error_xy"), 0.03);
+  // The criterion is 5 cm; seeds 1-10 measure 0.1-0.5 cm with the bipedal preset's centroidal
+  // re-plan and touchdown anchors (issue 10.5; 1.4-2.2 cm before, with the swing-foot fix; README).
+  EXPECT_LT(run.metric("final_com_error_xy"), 0.01);
   const double yaw = run.metric("max_yaw_deviation_deg");
   EXPECT_GE(yaw, 0.0);
-  EXPECT_LT(yaw, 1.2);  // the gyro's yaw: 0.4-0.8 deg on seeds 1-10 (1.4-3.7 with the plan's)
+  EXPECT_LT(yaw, 1.2);  // the gyro's yaw: 0.4-0.9 deg on seeds 1-10 (1.4-3.7 with the plan's)
   EXPECT_EQ(run.metric("unexpected_contacts"), 0.0);  // the tiles are ground, the soles expected
   ::testing::Test::RecordProperty("final_com_error_xy",
                                   ::testing::PrintToString(run.metric("final_com_error_xy")));
 }
 
 // Seed 1 of the uneven tiles (1 cm): the plan finishes, the final CoM within 5 cm of the plan
-// (2.2 cm measured with the swing-foot fix of issue 12.7, 3.5 cm before), the yaw deviation is
-// reported (0.7 deg measured). Seeds 1-10 all succeed (1.4-2.2 cm; docs/control.md).
+// (0.44 cm measured with issue 10.5's re-plan and touchdown anchors, 2.2 cm before, 3.5 cm before
+// the swing-foot fix of issue 12.7), the yaw deviation is reported (0.87 deg measured). Seeds 1-10
+// all succeed (0.1-0.5 cm; docs/control.md).
 TEST(CollisionWalksSlow, UnevenFloorSeedOneFinishes) { expectUnevenSeedFinishes("1"); }
 
 // Seed 6, which falls at 13.6 s with the plan's yaw (max yaw deviation 2.7 deg unseen by the
-// estimator), finishes with the gyro's (final CoM 1.8 cm, yaw 0.5 deg measured; 3.3 cm before
-// the swing-foot fix).
+// estimator), finishes with the gyro's (final CoM 0.20 cm, yaw 0.56 deg measured; 1.8 cm before
+// issue 10.5's re-plan and touchdown anchors, 3.3 cm before the swing-foot fix).
 TEST(CollisionWalksSlow, UnevenFloorSeedSixFinishesWithTheGyrosYaw) {
   expectUnevenSeedFinishes("6");
 }
@@ -52,7 +54,8 @@ TEST(CollisionWalksSlow, UnevenFloorSeedSixFinishesWithTheGyrosYaw) {
 // Seed 2, which fell at 8.2 s (a late landing over a low tile: the right foot still 2.3 cm up
 // when the plan clock's 0.2 s hold timed out, the plan loaded it, a knee on a tile), finishes
 // now that the late landing keeps descending (uneven_walk.yaml's transitions.descent_speed;
-// final CoM 2.1 cm, yaw 0.6 deg measured; 2.75 cm before the swing-foot fix).
+// final CoM 0.41 cm, yaw 0.48 deg measured; 2.1 cm before issue 10.5's re-plan and touchdown
+// anchors, 2.75 cm before the swing-foot fix).
 TEST(CollisionWalksSlow, UnevenFloorSeedTwoFinishesWithTheLateLandingDescending) {
   expectUnevenSeedFinishes("2");
 }
@@ -60,10 +63,11 @@ TEST(CollisionWalksSlow, UnevenFloorSeedTwoFinishesWithTheLateLandingDescending)
 bool isArm(const std::string& link) { return link.rfind("arm_", 0) == 0; }
 
 // The 11-step walk over the uneven tiles through the 0.62 m-class entrance (2.5 cm per side;
-// eq. 13 anchored at touchdown, the yaw from the gyro): it finishes while the upper arms (just
-// below the shoulders) hit the entrance posts, as in the paper's Figures 5 and 6 a. Measured:
-// final CoM 0.6 cm from the plan, yaw deviation 2.8 deg, upper-arm hits on both posts from
-// 10.36 s; 6 of 6 runs with 0-0.01 deg of initial yaw finish (0.4-1.7 cm). Two of them here.
+// eq. 13 anchored at touchdown, the yaw from the gyro, the plan-time centroidal reference): it
+// finishes while the upper arms (just below the shoulders) hit the entrance posts, as in the
+// paper's Figures 5 and 6 a. Measured: final CoM 0.9 cm from the plan, yaw deviation 2.6 deg,
+// upper-arm hits on both posts from 10.36 s; 5 of 6 runs with 0-0.01 deg of initial yaw finish
+// (0.2-1.5 cm; 0.001 deg falls at 14.1 s; with the re-plan 3 of 6, docs/control.md). Two here.
 TEST(CollisionWalksSlow, EntranceWalkFinishesWhileTheUpperArmsHitThePosts) {
   for (const char* yaw : {"0", "-0.003"}) {
     const ScenarioRun run = runScenario("entrance_walk.yaml", std::string("entrance_") + yaw,
@@ -143,23 +147,46 @@ TEST(CollisionWalksSlow, InTheScaffoldTheArmsMeetTheGuardrailsAndTheRunReportsIt
   EXPECT_LT(hit_max, 2.0);
 }
 
-/// Largest horizontal distance between the true CoMs of two runs' logs over their common rows.
-double maxComDivergence(const ScenarioRun& a, const ScenarioRun& b) {
+/// Largest horizontal distance between two runs' logs over their common rows, of the true CoMs
+/// (`relative` false) or of the true CoMs' offsets from their references, true − desired (true).
+double maxComDivergence(const ScenarioRun& a, const ScenarioRun& b, bool relative = false) {
+  const RunLog la = a.log(), lb = b.log();
+  const std::size_t n = std::min(la.rows(), lb.rows());
+  double d = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double dx = la["true_com_x"][i] - lb["true_com_x"][i];
+    double dy = la["true_com_y"][i] - lb["true_com_y"][i];
+    if (relative) {
+      dx -= la["com_des_x"][i] - lb["com_des_x"][i];
+      dy -= la["com_des_y"][i] - lb["com_des_y"][i];
+    }
+    d = std::max(d, std::hypot(dx, dy));
+  }
+  return d;
+}
+
+/// Largest difference between two runs' plan times (s) over their common rows.
+double maxPlanTimeOffset(const ScenarioRun& a, const ScenarioRun& b) {
   const RunLog la = a.log(), lb = b.log();
   const std::size_t n = std::min(la.rows(), lb.rows());
   double d = 0.0;
   for (std::size_t i = 0; i < n; ++i)
-    d = std::max(d, std::hypot(la["true_com_x"][i] - lb["true_com_x"][i],
-                               la["true_com_y"][i] - lb["true_com_y"][i]));
+    d = std::max(d, std::abs(la["plan_time"][i] - lb["plan_time"][i]));
   return d;
 }
 
 // The arm–guardrail impacts amplify a tiny perturbation (0.001 deg of initial yaw, 0.3 µm of CoM)
-// where the flat walk only carries it along, but with eq. 27's base bound sized to TALOS
-// (scaffold_walk.yaml) it no longer grows chaotically: measured 0.69 mm by 9 s in the scaffold
-// against 26 µm on the flat walk; with the paper's 5 deg/s² it grew past 1 cm by 7.4 s and
-// decided the walk's outcome (docs/control.md, "The scaffold walk").
-TEST(CollisionWalksSlow, TheHitsAmplifyATinyPerturbationButNoLongerPastACentimetre) {
+// where the flat walk only carries it along (28 µm by 9 s), and with the bipedal preset's
+// centroidal re-plan (issue 10.5) and the flat walk's feet the amplified part is mostly the walk's
+// timing: its landings are nearly on time, so a few ms decide between a short hold of the plan
+// clock and a catch-up at 1.1-1.3x, the re-planned reference follows the clock, and a late plan is
+// not brought back to time. Measured by 9 s: the plan times part by up to 50 ms, the true CoMs by
+// 1.4 cm, each CoM's offset from its own reference by 4.4 mm (with the plan-time reference and
+// the preset's feet, every landing late by 85-150 ms: 2 ms, 0.69 mm and 0.69 mm). The outcome does
+// not hinge on it: 6 of 6 runs with 0-0.01 deg of initial yaw finish 0.2-0.3 cm from the plan.
+// With the paper's 5 deg/s² bound the perturbation grew past 1 cm by 7.4 s and decided the walk's
+// outcome (docs/control.md, "The scaffold walk", "The centroidal reference under the plan clock").
+TEST(CollisionWalksSlow, TheHitsAmplifyATinyPerturbationMostlyIntoTheWalksTiming) {
   // On the ideal plant: the test measures the dynamics' sensitivity, and realistic sensing's
   // noise (seeded, but fed through a turned robot) separates even the flat walks by 0.7 mm.
   const std::string nine = "--duration 9 " + kIdealPlant + " ";
@@ -172,18 +199,25 @@ TEST(CollisionWalksSlow, TheHitsAmplifyATinyPerturbationButNoLongerPastACentimet
     ASSERT_FALSE(r->summary.is_null()) << r->output;
     ASSERT_EQ(r->summary["fell"], false) << r->output;
   }
-  const double in_scaffold = maxComDivergence(scaffold, scaffold_tilted);
   const double on_flat = maxComDivergence(flat, flat_tilted);
+  const double in_scaffold = maxComDivergence(scaffold, scaffold_tilted);
+  const double in_scaffold_relative = maxComDivergence(scaffold, scaffold_tilted, true);
   EXPECT_LT(on_flat, 1e-4);
   EXPECT_GT(in_scaffold, 5.0 * on_flat);
-  EXPECT_LT(in_scaffold, 0.005);
+  EXPECT_LT(in_scaffold, 0.02);
+  EXPECT_LT(maxPlanTimeOffset(scaffold, scaffold_tilted), 0.07);
+  EXPECT_LT(in_scaffold_relative, 0.006);
+  RecordProperty("in_scaffold", ::testing::PrintToString(in_scaffold));
+  RecordProperty("in_scaffold_relative", ::testing::PrintToString(in_scaffold_relative));
 }
 
 // Issue 12.2 (section 5.1 b): the 11-step walk inside the scaffold finishes, the final CoM within
 // 5 cm of the plan, the yaw deviation reported, the arms hit the guardrails, with the robot's
 // realistic sensing (`mcid run`'s default). Measured on 6 of 6 runs with 0, ±0.001, ±0.003 and
-// +0.01 deg of initial yaw: final CoM 0.3-0.5 cm, yaw deviation 0.4-0.5 deg, 13-17 contact
-// episodes; four of them here (with the paper's 5 deg/s² base bound 0 of 6 finished).
+// +0.01 deg of initial yaw: final CoM 0.2-0.3 cm, yaw deviation 0.56-0.63 deg, 17-22 contact
+// episodes with the bipedal preset's centroidal re-plan and the flat walk's feet (0.3-0.5 cm,
+// 0.4-0.5 deg, 13-17 before); four of them here (with the paper's 5 deg/s² base bound 0 of 6
+// finished).
 TEST(CollisionWalksSlow, ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
   for (const char* yaw : {"0", "0.001", "-0.003", "0.01"}) {
     const ScenarioRun run = runScenario("scaffold_walk.yaml", std::string("scaffold_") + yaw,
@@ -234,47 +268,41 @@ double finalComErrorOfSuccess(const ScenarioRun& run) {
 }
 
 // Section 5.3.1 in the scaffold (docs/control.md, "The anti-windup ablation"): without the
-// anti-windup at λ = 2 the walk finishes (0.8 cm measured), where the paper's became unstable.
-// The λ = 0.2 row falls at 10.6 s (WithoutTheAntiWindupAtLambdaPointTwoTheScaffoldWalkFalls).
-TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaTwoTheScaffoldWalkStillFinishes) {
-  const ScenarioRun high = runWithoutAntiWindup("scaffold_walk", "2.0");
-  ASSERT_FALSE(high.summary.is_null()) << high.output;
-  EXPECT_EQ(high.summary["success"], true) << high.output;
-  EXPECT_LT(high.metric("final_com_error_xy"), 0.02);  // 0.8 cm measured
-  EXPECT_GE(high.metric("unexpected_contacts"), 8.0);  // 18 episodes measured
-}
-
-// Section 5.3.1 in the scaffold at λ = 0.2: without the anti-windup the walk falls at 10.6 s, a
-// knee on the floor, as the paper's became unstable (the README's generated outcome table). Its
-// last second before the fall takes most of the test's 1.5 min of wall time: the QP fails on
-// hundreds of ticks and Ipopt answers each.
-TEST(CollisionWalksSlow, WithoutTheAntiWindupAtLambdaPointTwoTheScaffoldWalkFalls) {
-  EXPECT_NEAR(fallTime(runWithoutAntiWindup("scaffold_walk", "0.2")), 10.6, 0.5);  // 10.62 s
+// anti-windup the walk falls at both gains, as the paper's became unstable: at λ = 0.2 at 5.4 s,
+// at λ = 2 at 14.8 s, a knee on the floor. With the plan-time centroidal reference (before issue
+// 10.5 made the re-plan the bipedal preset's default) and the preset's feet it fell at 10.6 s at
+// λ = 0.2 and finished at λ = 2 (0.8 cm).
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheScaffoldWalkFallsAtBothGains) {
+  EXPECT_NEAR(fallTime(runWithoutAntiWindup("scaffold_walk", "0.2")), 5.4, 0.5);   // 5.36 s
+  EXPECT_NEAR(fallTime(runWithoutAntiWindup("scaffold_walk", "2.0")), 14.8, 0.5);  // 14.82 s
 }
 
 // Section 5.3.1 on the uneven tiles without the entrance (seed 1): without the anti-windup the
 // walk falls at both gains, as the paper's became unstable: at λ = 0.2 at 6.8 s, at λ = 2 at
-// 17.4 s (the base sinking below 0.6 m as the integral terms wind up); with it, it succeeds
-// (2.7 cm, realistic sensing). Before uneven_walk.yaml took the flat walk's swing-foot fix
-// (issue 12.7): 14.2 s, and finishing 7.4 cm off at λ = 2.
+// 17.9 s (the base sinking below 0.6 m as the integral terms wind up; 17.4 s with the plan-time
+// centroidal reference); with it, it succeeds (realistic sensing). Before uneven_walk.yaml took
+// the flat walk's swing-foot fix (issue 12.7): 14.2 s, and finishing 7.4 cm off at λ = 2.
 TEST(CollisionWalksSlow, WithoutTheAntiWindupTheUnevenWalkFallsAtBothGains) {
-  EXPECT_LT(fallTime(runWithoutAntiWindup("uneven_walk", "0.2")), 10.0);  // 6.8 s measured
-  EXPECT_GT(fallTime(runWithoutAntiWindup("uneven_walk", "2.0")), 14.0);  // 17.4 s measured
+  EXPECT_LT(fallTime(runWithoutAntiWindup("uneven_walk", "0.2")), 10.0);  // 6.84 s measured
+  EXPECT_GT(fallTime(runWithoutAntiWindup("uneven_walk", "2.0")), 14.0);  // 17.89 s measured
 }
 
 // Section 5.3.1 on the flat floor (docs/control.md, "The anti-windup ablation"), the outcome
-// table's rows: with flat_walk.yaml's swing-foot fix (issue 12.7) the walk without the
-// anti-windup finishes at both gains, 1.3 cm from the plan at λ = 2 (the paper's became
-// unstable) and 1.7 cm at λ = 0.2 (the paper's only success without it); before the fix λ = 0.2
-// missed the 5 cm criterion (7.6 cm).
-TEST(CollisionWalksSlow, WithoutTheAntiWindupTheFlatWalkFinishesAtBothGains) {
-  EXPECT_LT(finalComErrorOfSuccess(runWithoutAntiWindup("flat_walk", "0.2")), 0.025);  // 1.7 cm
-  EXPECT_LT(finalComErrorOfSuccess(runWithoutAntiWindup("flat_walk", "2.0")), 0.02);   // 1.3 cm
+// table's rows, with the bipedal preset's centroidal re-plan and touchdown anchors (issue 10.5):
+// without the anti-windup the walk finishes at λ = 2, 0.3 cm from the plan (the paper's became
+// unstable), and falls at λ = 0.2 at 5.1 s, a knee on the floor (the paper's only success without
+// it). With the plan-time reference and planned anchors λ = 0.2 finished 1.7 cm off and λ = 2
+// 1.3 cm; with either change alone λ = 0.2 falls (5.7 s, 9.0 s): an outcome, measured, that the
+// ablation's marginal case does not keep (docs/control.md).
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheFlatWalkFallsAtLambdaPointTwoOnly) {
+  EXPECT_NEAR(fallTime(runWithoutAntiWindup("flat_walk", "0.2")), 5.1, 0.5);           // 5.13 s
+  EXPECT_LT(finalComErrorOfSuccess(runWithoutAntiWindup("flat_walk", "2.0")), 0.006);  // 0.27 cm
 }
 
 // Section 5.3.1 on the uneven floor through the entrance: without the anti-windup the walk falls
 // at both gains, as the paper's did (measured: 8.4 s at λ = 2, 12.2 s at λ = 0.2); with it, it
-// succeeds (EntranceWalkFinishesWhileTheUpperArmsHitThePosts).
+// succeeds (EntranceWalkFinishesWhileTheUpperArmsHitThePosts). The entrance walk keeps the
+// plan-time centroidal reference (entrance_walk.yaml, issue 10.5).
 TEST(CollisionWalksSlow, WithoutTheAntiWindupTheEntranceWalkFallsAtBothGains) {
   EXPECT_LT(fallTime(runWithoutAntiWindup("entrance_walk", "2.0")), 11.0);  // 8.4 s measured
   EXPECT_GT(fallTime(runWithoutAntiWindup("entrance_walk", "0.2")), 10.0);  // 12.2 s measured

@@ -119,8 +119,14 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
                   kIdealPlant + " --set controller.params.qp.time_limit_fraction=0");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.02);  // README: 1.6 cm
-  // The anti-windup (eq. 28) with s rescaled holds ε near 1 (docs/control.md: mean 1.09).
+  // README: 1.2 cm with the preset's centroidal re-plan and eq. 13 anchored at touchdown (issue
+  // 10.5); 1.6 cm with the plan-time reference and the planned anchors
+  // (WithThePlanTimeReferenceTheHoldsPutASpuriousErrorIntoTheDcm).
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.014);
+  // No spurious DCM error at the plan clock's holds: the ZMP modification peaks at 0.069 m
+  // (0.090 m with the plan-time reference).
+  EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
+  // The anti-windup (eq. 28) with s rescaled holds ε near 1 (docs/control.md: mean 1.01).
   EXPECT_GT(run.metric("antiwindup_fraction"), 0.5);
   EXPECT_LE(run.metric("antiwindup_epsilon_mean"), 1.2);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
@@ -201,84 +207,84 @@ TEST(WbcBulletSlow, WalksTheElevenStepsToThePlannedCoM) {
 }
 
 // Issue 12.7 with `mcid run`'s default, realistic sensing (seed 1): the swing foot trails its plan
-// by 0.8-1.0 cm and lands within 0.023 rad of its planned pitch, 1.7-3.4 mm above the floor when
-// the plan registers it; the torque steps after the registrations are 7-13 N·m (median 8.8),
-// where the toe slap gave 8-22 N·m (median 19.8) before the fix (docs/control.md).
+// by at most 1.1 cm (0.8-1.0 cm with the plan-time centroidal reference, before issue 10.5) and
+// lands within 0.023 rad of its planned pitch, 1.7-3.4 mm above the floor when the plan registers
+// it; the torque steps after the registrations are 7-13 N·m (median 8.8), where the toe slap gave
+// 8-22 N·m (median 19.8) before the fix (docs/control.md). Final CoM 0.49 cm from the plan (1.6 cm
+// with the plan-time reference and the planned anchors).
 TEST(WbcBulletSlow, WithRealisticSensingTheSwingFootTracksItsPlan) {
   const ScenarioRun run = runScenario("flat_walk.yaml", "flat_walk_realistic",
                                       "--set controller.params.qp.time_limit_fraction=0");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);  // 1.6 cm
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.008);
   const SwingTracking tracking = swingTracking(run.log());
   EXPECT_EQ(tracking.swings, 11);
-  EXPECT_LE(tracking.max_trail, 0.011);
+  EXPECT_LE(tracking.max_trail, 0.012);
   EXPECT_LE(tracking.max_touchdown_pitch_error, 0.035);
   RecordProperty("swing_trail_max", ::testing::PrintToString(tracking.max_trail));
   RecordProperty("touchdown_pitch_error_max",
                  ::testing::PrintToString(tracking.max_touchdown_pitch_error));
 }
 
-/// A re-planned walk (issue 10.5) ran to its end: no fall, the plan finished, the final CoM and the
-/// largest ZMP modification within the bounds (m); the final CoM error recorded for the report.
-void expectReplannedWalkFinished(const ScenarioRun& run, double max_com_error, double max_zmp_mod) {
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_EQ(run.summary["fell"], false);
+/// A flat walk (ideal plant, no QP budget, as WalksTheElevenStepsToThePlannedCoM) with `extra`
+/// ran to its end: no fall, the plan finished; the final CoM error recorded for the report.
+ScenarioRun flatWalkFinished(const std::string& tag, const std::string& extra) {
+  ScenarioRun run =
+      runScenario("flat_walk.yaml", tag,
+                  kIdealPlant + " --set controller.params.qp.time_limit_fraction=0 " + extra);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.summary["fell"], false) << run.output;
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
-  EXPECT_LE(run.metric("final_com_error_xy"), max_com_error);
-  EXPECT_LE(run.metric("max_zmp_modification"), max_zmp_mod);
   ::testing::Test::RecordProperty("final_com_error_xy",
                                   ::testing::PrintToString(run.metric("final_com_error_xy")));
+  return run;
 }
 
-// Issue 10.5: with the centroidal reference re-planned for the plan clock the walk finishes and
-// the DCM balance no longer sees the hold's spurious error (ZMP modification 0.069 m at most,
-// against 0.090 m by default), and the walk ends 1.85 cm from the planned CoM (1.6 cm by
-// default). Before flat_walk.yaml's swing-foot fix (issue 12.7) the landings were late and the
-// figures were 0.047 m against 0.140 m, and 3.55 cm against 0.82 cm (docs/control.md). Ideal
-// plant, no QP budget, as WalksTheElevenStepsToThePlannedCoM.
-TEST(WbcBulletSlow, WithTheCentroidalReplanTheWalkFinishesWithoutTheSpuriousDcmError) {
+// Issue 10.5, the reference the preset re-plans: with the plan sampled at plan time (the CoM
+// target frozen while the clock holds, its velocity the plan's unscaled) and the paper's planned
+// anchors, the DCM reference runs ċ/ω ahead of the held CoM target at each hold and the ZMP
+// modification peaks at 0.090 m, against 0.069 m with the re-plan; the walk ends 1.6 cm from its
+// plan against 1.2 cm (docs/control.md, "The centroidal reference under the plan clock").
+TEST(WbcBulletSlow, WithThePlanTimeReferenceTheHoldsPutASpuriousErrorIntoTheDcm) {
   const ScenarioRun run =
-      runScenario("flat_walk.yaml", "flat_walk_replan",
-                  kIdealPlant +
-                      " --set controller.params.qp.time_limit_fraction=0"
-                      " --set controller.params.transitions.centroidal_replan.enabled=true");
-  expectReplannedWalkFinished(run, 0.025, 0.08);
+      flatWalkFinished("flat_walk_plan_time",
+                       "--set controller.params.transitions.centroidal_replan.enabled=false"
+                       " --set controller.params.estimator.anchor=planned");
+  EXPECT_GE(run.metric("max_zmp_modification"), 0.085);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.02);
 }
 
-// Issue 10.5: the re-plan with eq. 13 anchored at touchdown: the flat walk ends 1.19 cm from the
-// plan (1.6 by default, 1.85 with planned anchors; 0.49 cm against 1.61 with realistic sensing),
-// its ZMP modification peaks at 0.069 m (0.090 by default). Before flat_walk.yaml's swing-foot fix
-// (issue 12.7) every landing was late and this measured 0.74 cm against 0.82 (3.55 with planned
-// anchors). Off by default all the same: the entrance walk, which keeps the preset's swing, falls
-// at four of six initial yaws with it (docs/control.md, "The centroidal reference under the plan
-// clock"). Ideal plant, no QP budget.
-TEST(WbcBulletSlow, WithTheReplanAnchoredAtTouchdownTheFlatWalkEndsClosestToItsPlan) {
-  const ScenarioRun run =
-      runScenario("flat_walk.yaml", "flat_walk_replan_touchdown",
-                  kIdealPlant +
-                      " --set controller.params.qp.time_limit_fraction=0"
-                      " --set controller.params.transitions.centroidal_replan.enabled=true"
-                      " --set controller.params.estimator.anchor=touchdown");
-  expectReplannedWalkFinished(run, 0.014, 0.08);
+// Issue 10.5: the re-plan with the paper's planned anchors: each late landing puts the foot a
+// little short of its plan, eq. 13 puts it on its plan, and the estimate moves ahead by as much:
+// 1.85 cm from the plan at the end, against 1.2 cm anchored at touchdown; the ZMP modification
+// the same 0.069 m (docs/control.md).
+TEST(WbcBulletSlow, WithTheReplanAndPlannedAnchorsTheEstimateDriftsAhead) {
+  const ScenarioRun run = flatWalkFinished("flat_walk_replan_planned",
+                                           "--set controller.params.estimator.anchor=planned");
+  EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);
+  EXPECT_GE(run.metric("final_com_error_xy"), 0.014);
 }
 
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
 // bounded term; docs/control.md measures mean ε 168 and a final CoM error of 4.0 cm on the walk
 // with the preset's ω̇_B,max (the paper's 5 deg/s²), against 1.09 and 0.8 cm with s rescaled.
-// flat_walk.yaml's 25 deg/s² (issue 12.7) bounds the base rows less: mean ε 19 and 3.3 cm,
-// against 1.01 and 1.6 cm with s rescaled.
+// flat_walk.yaml's 25 deg/s² (issue 12.7) bounds the base rows less, and with the preset's
+// centroidal re-plan and touchdown anchors (issue 10.5) it measures mean ε 42 and 1.7 cm, against
+// 1.01 and 1.2 cm with s rescaled (WalksTheElevenStepsToThePlannedCoM). Ideal plant, no QP budget.
 TEST(AntiWindupSlow, ThePapersScalingAloneWindsUpOnTheWalk) {
   const ScenarioRun run =
       runScenario("flat_walk.yaml", "flat_walk_paper_antiwindup",
-                  "--set controller.params.anti_windup.rescale_velocity_error=false " +
+                  "--set controller.params.anti_windup.rescale_velocity_error=false "
+                  "--set controller.params.qp.time_limit_fraction=0 " +
                       kIdealPlant);  // as docs/control.md measured it
   // It walks to the end but may miss the scenario's 5 cm CoM criterion (exit status 1).
   ASSERT_FALSE(run.summary.is_null()) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("antiwindup_epsilon_mean"), 10.0);
-  EXPECT_GT(run.metric("final_com_error_xy"), 0.025);
+  EXPECT_GT(run.metric("final_com_error_xy"), 0.015);
 }
 
 TEST(WbcBulletSlow, WalksThroughASidewaysPushMidWalk) {
