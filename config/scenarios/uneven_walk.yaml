@@ -26,8 +26,9 @@ controller:
     # The flat walk's swing-foot tracking (issue 12.7, flat_walk.yaml; docs/control.md, "Swing-foot
     # tracking on the flat walk"): eq. 27's base bound sized to TALOS and Table 2's multi-contact
     # feet. With them seeds 1-10 succeed with realistic sensing, final CoM 2.0-3.1 cm (seed 7
-    # 2.5 cm, 5.5 cm before), the contact detection's +-0.2 s still absorbing the tiles' early
-    # and late landings (plan clock holding 0-133 ticks, catching up 500-1100 per walk).
+    # 2.5 cm, 5.5 cm before), with the preset's re-plan and touchdown anchors (issue 10.5)
+    # 0.4-1.6 cm, the contact detection's +-0.2 s still absorbing the tiles' early and late
+    # landings (plan clock holding 5-147 ticks, catching up 400-1000 per walk).
     anti_windup: {max_base_angular_acceleration_deg: [25, 25, 25]}
     tasks: {feet: {pose: {kp: 1000, kd: 100, weight: 10000}}}
 duration: 18.0
