@@ -92,6 +92,25 @@ TEST(ControllerParamsLoader, SupportTargetIsSelectableInTheMultiContactPreset) {
             std::string::npos);
 }
 
+TEST(ControllerParamsLoader, JvrcOnesScaffoldWalkSoftensThePostureButTheWaist) {
+  // config/scenarios/jvrc1/scaffold_walk.yaml's controller.params, as a preset overlay reads them
+  const ControllerParams p = config::loadControllerParams(writeTempFile(
+      "controller.yaml",
+      "tasks: {posture: {kp: 100, kd: 20, joint_gains: {\"WAIST_*\": {kp: 800, kd: 200}}}}"));
+  EXPECT_EQ(p.posture.gains.kp, 100);
+  EXPECT_EQ(p.posture.gains.kd, 20);
+  ASSERT_EQ(p.posture.joint_gains.size(), 1u);
+  EXPECT_EQ(p.posture.joint_gains[0].first, "WAIST_*");
+  EXPECT_EQ(p.posture.joint_gains[0].second.kp, 800);
+  EXPECT_EQ(p.posture.joint_gains[0].second.kd, 200);
+  EXPECT_NE(errorOf("tasks: {posture: {joint_gains: {WAIST_R: {kp: 1}}}}")
+                .find("tasks.posture.joint_gains.WAIST_R: expected both kp and kd"),
+            std::string::npos);
+  EXPECT_NE(errorOf("tasks: {posture: {joint_gains: {WAIST_R: {kp: 1, kd: 1, ki: 1}}}}")
+                .find("tasks.posture.joint_gains.WAIST_R.ki: unknown key"),
+            std::string::npos);
+}
+
 TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
   EXPECT_NE(errorOf("tasks: {posture: {kp: 1, kpp: 2}}").find("tasks.posture.kpp: unknown key"),
             std::string::npos);

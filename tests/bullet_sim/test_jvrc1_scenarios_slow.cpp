@@ -5,6 +5,7 @@
 // TALOS's; JVRC-1's robot configuration now carries realistic sensing, 1 tick of latency and
 // model error as TALOS's does, and the last tests hold what that gives (docs/your_robot.md,
 // "Realistic sensing on JVRC-1").
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -133,15 +134,26 @@ TEST(Jvrc1ScenariosSlow, EntranceWalkFinishesWhileTheShouldersMeetThePosts) {
   EXPECT_TRUE(shoulder);
 }
 
-// OPEN: inside the scaffold JVRC-1 falls at 4.6 s (ideal plant: 7.2 s). The left elbow meets the
-// left rail in the first weight transfer and holds the body back; the DCM balance saturates its
-// ZMP modification against that lag, and when the plan swings the body right the true DCM
-// overshoots to -0.22 m against the plan's -0.10 m, into the right rail (docs/your_robot.md).
-TEST(Jvrc1ScenariosSlow, DISABLED_ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
+// The scaffold walk (section 5.1 b) on JVRC-1, realistic sensing, seed 1, with the issue-12
+// criteria of TALOS's (CollisionWalksSlow.ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails): the
+// plan finishes, the final CoM near the plan, the yaw deviation reported, and both elbows met the
+// guardrails. The scenario softens the posture task but the waist and weighs the angular momentum
+// at 500 (docs/your_robot.md, "The collision walks on JVRC-1"; with the preset it falls at 4.6 s).
+// Seeds 2 and 3: 12.1 cm (finishes leaning on the right rail) and 0.61 cm.
+TEST(Jvrc1ScenariosSlow, ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
   const ScenarioRun run =
       runScenario("jvrc1/scaffold_walk.yaml", "jvrc1_scaffold_walk", kRealisticSeedOne);
-  expectWalkFinished(run, 0.05, "scaffold");
-  EXPECT_GE(run.metric("unexpected_contacts"), 1.0);
+  expectWalkFinished(run, 0.012, "scaffold");  // README: 0.58 cm (criterion 5 cm)
+  EXPECT_EQ(run.summary["success"], true);
+  EXPECT_LT(run.metric("max_yaw_deviation_deg"), 2.5);  // 1.5 deg
+  EXPECT_GE(run.metric("unexpected_contacts"), 6.0);    // 12 episodes, from 1.73 s
+  std::set<std::string> elbows_on_rails;
+  for (const auto& hit : run.summary["unexpected_contacts"])
+    for (const auto& o : hit["obstacles"])
+      if (o.get<std::string>().rfind("guardrail_", 0) == 0 &&
+          hit["link"].get<std::string>().find("ELBOW") != std::string::npos)
+        elbows_on_rails.insert(hit["link"].get<std::string>());
+  EXPECT_EQ(elbows_on_rails.size(), 2u);  // L_ELBOW_P_S and R_ELBOW_P_S
 }
 
 }  // namespace

@@ -479,6 +479,33 @@ TEST_F(TaskOracle, PostureTaskMasksJointsByNameAndPrefix) {
   EXPECT_THROW(PostureTask(f_.model, params), ModelError);
 }
 
+TEST_F(TaskOracle, PostureTaskTakesPerJointGainsByNameAndPrefix) {
+  PostureTaskParams params;  // Table 2's 800, 200, with the arms at 100, 20 and one torso joint
+  params.joint_gains = {{"arm_*", {100.0, 20.0}}, {"torso_1_joint", {50.0, 5.0}}};
+  PostureTask task(f_.model, params);
+  SeededRng rng(15);
+  f_.randomState(rng);
+  const int nj = f_.model.jointCount();
+  TaskReferences& r = f_.references;
+  r.joint_position = rng.uniformVector(nj);
+  r.joint_velocity = rng.uniformVector(nj);
+  r.joint_acceleration = rng.uniformVector(nj);
+  task.update(f_.context());
+  for (int j = 0; j < nj; ++j) {
+    const std::string& name = f_.model.jointNames()[j];
+    const double kp = name.rfind("arm_", 0) == 0 ? 100.0 : name == "torso_1_joint" ? 50.0 : 800.0;
+    const double kd = name.rfind("arm_", 0) == 0 ? 20.0 : name == "torso_1_joint" ? 5.0 : 200.0;
+    const int q = f_.model.nq() - nj + j, v = f_.model.nv() - nj + j;
+    const double expected = kp * (r.joint_position[j] - f_.q[q]) +
+                            kd * (r.joint_velocity[j] - f_.v[v]) + r.joint_acceleration[j];
+    EXPECT_NEAR(task.block().b[j], expected, 1e-12) << name;
+  }
+  params.joint_gains = {{"wheel_*", {1.0, 1.0}}};
+  EXPECT_THROW(PostureTask(f_.model, params), ModelError);
+  params.joint_gains = {{"arm_*", {-1.0, 1.0}}};
+  EXPECT_THROW(PostureTask(f_.model, params), InputError);
+}
+
 TEST_F(TaskOracle, ZmpComTaskFollowsTheLipAndTheHeightPd) {
   ZmpComTask task(f_.model, ZmpComTaskParams{1e10, Eigen::Vector3d(1, 1, 1), {4.0, 2.0}});
   SeededRng rng(14);

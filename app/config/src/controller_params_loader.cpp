@@ -73,12 +73,23 @@ void readTasks(const YamlNode& n, ControllerParams& p) {
                "angular_momentum"});
   if (n.has("posture")) {
     const YamlNode t = n["posture"];
-    t.allowOnly({"kp", "kd", "weight", "target", "joint_masks"});
+    t.allowOnly({"kp", "kd", "weight", "target", "joint_masks", "joint_gains"});
     if (t.has("joint_masks")) {
       const YamlNode masks = t["joint_masks"];
       if (!masks.isMap()) masks.fail("expected a map joint name (or prefix*) -> mask value");
       for (const auto& joint : masks.keys())
         p.posture.joint_masks.emplace_back(joint, masks[joint].asDouble());
+    }
+    if (t.has("joint_gains")) {
+      const YamlNode gains = t["joint_gains"];
+      if (!gains.isMap()) gains.fail("expected a map joint name (or prefix*) -> {kp, kd}");
+      for (const auto& joint : gains.keys()) {
+        const YamlNode g = gains[joint];
+        g.allowOnly({"kp", "kd"});
+        if (!g.has("kp") || !g.has("kd")) g.fail("expected both kp and kd");
+        p.posture.joint_gains.emplace_back(joint,
+                                           PdGains{g.getDouble("kp", 0.0), g.getDouble("kd", 0.0)});
+      }
     }
     const std::string target = t.getString("target", p.posture_from_start ? "start" : "default");
     if (target != "start" && target != "default")

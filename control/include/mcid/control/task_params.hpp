@@ -23,6 +23,9 @@ struct PostureTaskParams {
   double weight = 10.0;
   /// Per-joint mask entries (default 1): a joint name, or a prefix ending in '*' ("leg_*").
   std::vector<std::pair<std::string, double>> joint_masks;
+  /// Per-joint gains in place of `gains` (same names or prefixes as joint_masks): e.g. arms that
+  /// must yield to an unexpected contact while the legs keep Table 2's gains. Applied in order.
+  std::vector<std::pair<std::string, PdGains>> joint_gains;
 };
 
 /// Cartesian pose task of a frame (eqs. 17–19).
