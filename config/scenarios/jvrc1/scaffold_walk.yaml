@@ -3,9 +3,10 @@
 # which leaves 3.3 cm per side as the paper's scaffold left HRP-5P, guardrails at JVRC-1's elbows.
 # Success: no fall, the plan finishes, the final CoM within 5 cm of the plan, and the arms met the
 # guardrails. Two changes to the preset for this world, both from the diagnosis in
-# docs/your_robot.md ("The collision walks on JVRC-1"), where JVRC-1 differs from TALOS (and
-# HRP-5P): it is 62 kg, so a rail force at 0.95 m moves its ZMP by 1.55 mm per newton (40 N take
-# the whole inner half of the sole), and it has a waist roll joint under a 26 kg upper body.
+# docs/your_robot.md ("The collision walks on JVRC-1"), where JVRC-1 differs from TALOS: its
+# elbow stays against the rail through a whole single support (0.82 s; TALOS's 0.49 s), pushing
+# the 62 kg robot back by 32 N on average, 4.9 cm of ZMP; and it has a waist roll joint under a
+# 26 kg upper body, which TALOS lacks.
 name: jvrc1_scaffold_walk
 robot: ../../robots/jvrc1.yaml
 world: ../../worlds/jvrc1/scaffold.yaml
@@ -17,11 +18,10 @@ controller:
     # Eq. 13 anchored at touchdown, as in flat_walk.yaml (docs/your_robot.md).
     estimator: {anchor: touchdown}
     # 1. The posture task at kp 100, kd 20 (Table 2: 800, 200), but the waist at Table 2's (the
-    #    paper: the chest cannot be given more compliance). The QP's reference torque of the
-    #    posture task is M kp (q_d - q): 490 N.m/rad at the shoulder roll with Table 2's kp, so
-    #    the elbow presses the rail with 60-160 N once the sway brings it past the 3.3 cm and the
-    #    rail holds the body back over the inner edge of the sole (falls at 4.6 s). Softer arms
-    #    alone fall at 9.9 s; the legs must yield too (measured, not explained).
+    #    paper: the chest cannot be given more compliance). Split into task shares, the QP's
+    #    reference torque that holds the elbow on the rail is first the posture task's stiffness,
+    #    then the chest and swing-foot tasks turning the chest with the arm. Softer arms alone
+    #    fall at 9.9 s; the legs must yield too (measured, not explained).
     # 2. The angular-momentum task's weight at 500 (Table 2: 50): with the ZMP at the sole's edge
     #    the QP turns the base task (4000) against the chest task (1000) through the waist roll,
     #    the upper body as a flywheel: the waist rolls 0.7 rad and the robot falls (9.9 s).
