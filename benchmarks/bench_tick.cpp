@@ -2,9 +2,10 @@
 // (soles and palms, multi-contact preset), in closed loop with the rigid-contact plant. One
 // benchmark iteration = one tick (plant step untimed); median and p99 as counters. Also the
 // centroidal re-plan of issue 10.5 alone (one call per tick when enabled), for its ratio to the
-// tick in the same run:
+// tick in the same run; and the 4-contact tick under each contact-consistency option (issue 11.3):
 //   taskset -c 1 build/benchmarks/bench_tick
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -21,13 +22,11 @@
 
 namespace {
 
-void BM_ControlTick(benchmark::State& state) {
-  const int contacts = static_cast<int>(state.range(0));
+/// Times `state`'s iterations of the tick of `params` with `contacts` contacts on TALOS.
+void timeTicks(benchmark::State& state, const mcid::ControllerParams& params, int contacts) {
   const mcid::RobotConfig robot =
       mcid::config::loadRobotConfig(mcid::config::defaultRobotConfigPath());
   const mcid::Model model = mcid::buildModelFromUrdf(robot.urdf_path);
-  const mcid::ControllerParams params = mcid::config::loadControllerParams(
-      mcid::config::controllerPresetPath(contacts == 2 ? "bipedal" : "multi_contact"));
   mcid::TickBenchSetup s =
       mcid::makeTickBenchSetup(model, robot, params, contacts, 6.0);  // ≥ the 3200 ticks run
   for (int i = 0; i < 200; ++i) s.tick();
@@ -41,9 +40,38 @@ void BM_ControlTick(benchmark::State& state) {
   state.counters["p99_us"] = mcid::percentile(us, 0.99);
 }
 
+void BM_ControlTick(benchmark::State& state) {
+  const int contacts = static_cast<int>(state.range(0));
+  timeTicks(state,
+            mcid::config::loadControllerParams(
+                mcid::config::controllerPresetPath(contacts == 2 ? "bipedal" : "multi_contact")),
+            contacts);
+}
+
 BENCHMARK(BM_ControlTick)
     ->Arg(2)
     ->Arg(4)
+    ->UseManualTime()
+    ->Iterations(3000)
+    ->Unit(benchmark::kMicrosecond);
+
+// The 4-contact tick with each contact-consistency option of issue 11.3 (0: Table 2's tasks,
+// the preset; 1: bounded slack at 0.05; 2: the prioritised solve, two QPs per tick), for their
+// ratios to the preset's tick in the same run.
+void BM_ContactConsistencyTick(benchmark::State& state) {
+  mcid::ControllerParams params =
+      mcid::config::loadControllerParams(mcid::config::controllerPresetPath("multi_contact"));
+  const auto mode = static_cast<mcid::ContactConsistency>(state.range(0));
+  params.qp.contact_consistency = mode;
+  if (mode == mcid::ContactConsistency::kBoundedSlack) params.qp.contact_acceleration_bound = 0.05;
+  timeTicks(state, params, 4);
+  state.SetLabel(std::string(mcid::toString(mode)));
+}
+
+BENCHMARK(BM_ContactConsistencyTick)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
     ->UseManualTime()
     ->Iterations(3000)
     ->Unit(benchmark::kMicrosecond);

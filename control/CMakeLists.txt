@@ -16,6 +16,7 @@ mcid_add_module(control
     src/joint_limits.cpp
     src/self_collision.cpp
     src/controller_tasks.cpp
+    src/contact_consistency_level.cpp
     src/qp_formulation.cpp
     src/plan_follower.cpp
     src/whole_body_controller.cpp

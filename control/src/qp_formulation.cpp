@@ -1,5 +1,7 @@
 #include "mcid/control/qp_formulation.hpp"
 
+#include <algorithm>
+
 #include "mcid/core/errors.hpp"
 #include "mcid/optimization/fallback_solver.hpp"
 
@@ -43,24 +45,26 @@ QpFormulation::QpFormulation(const Model& model,
                              const ContactSet& contacts,
                              std::vector<const Task*> tasks,
                              int self_collision_rows,
-                             const QpFormulationParams& params)
+                             const QpFormulationParams& params,
+                             std::vector<ContactLevelTask> contact_tasks)
     : nv_(model.nv()),
       nrho_(contacts.totalGenerators()),
       nj_(model.jointCount()),
       tasks_(std::move(tasks)),
       params_(params),
-      problem_(buildPattern(nv_,
-                            nrho_,
-                            nj_,
-                            tasks_,
-                            self_collision_rows,
-                            params.contact_acceleration_bound > 0.0 ? 6 * contacts.size() : 0,
-                            task_ids_,
-                            release_task_,
-                            eq_id_,
-                            torque_id_,
-                            collision_id_,
-                            contact_id_)),
+      problem_(buildPattern(
+          nv_,
+          nrho_,
+          nj_,
+          tasks_,
+          self_collision_rows,
+          params.contact_consistency != ContactConsistency::kTasks ? 6 * contacts.size() : 0,
+          task_ids_,
+          release_task_,
+          eq_id_,
+          torque_id_,
+          collision_id_,
+          contact_id_)),
       qp_(problem_.makeDenseQp()),
       solver_(params.make_solver ? params.make_solver() : makeQpSolver(params.solver)),
       D_(Eigen::MatrixXd::Zero(nv_, nrho_)),
@@ -70,9 +74,16 @@ QpFormulation::QpFormulation(const Model& model,
                     "QP formulation: the robot must have a floating base");
   MCID_THROW_UNLESS(solver_ != nullptr, InputError,
                     "QP formulation: make_solver returned no solver");
-  MCID_THROW_UNLESS(params.contact_acceleration_bound >= 0.0, InputError,
-                    "QP formulation: contact_acceleration_bound must be >= 0, got ",
-                    params.contact_acceleration_bound);
+  const bool bounded = params.contact_consistency == ContactConsistency::kBoundedSlack;
+  MCID_THROW_UNLESS(
+      bounded ? params.contact_acceleration_bound > 0.0 : params.contact_acceleration_bound == 0.0,
+      InputError, "QP formulation: contact_acceleration_bound (", params.contact_acceleration_bound,
+      ") must be > 0 with contact_consistency ",
+      "bounded_slack and 0 otherwise (contact_consistency is ",
+      toString(params.contact_consistency), ")");
+  MCID_THROW_UNLESS(params.contact_hold_tolerance > 0.0, InputError,
+                    "QP formulation: contact_hold_tolerance must be > 0, got ",
+                    params.contact_hold_tolerance);
   problem_.setRegularization(params.regularization);
   problem_.taskMatrix(release_task_).setIdentity();
   problem_.taskTarget(release_task_).setZero();
@@ -80,6 +91,10 @@ QpFormulation::QpFormulation(const Model& model,
   solver_->setup(problem_.pattern().structure(), params.settings);
   auto* chain = dynamic_cast<FallbackSolver*>(solver_.get());
   rows_solver_ = chain != nullptr ? &chain->primary() : solver_.get();
+  if (params.contact_consistency == ContactConsistency::kHierarchical)
+    first_level_ = std::make_unique<ContactConsistencyLevel>(
+        nv_, nrho_, nj_, contacts.size(), self_collision_rows, std::move(contact_tasks),
+        params.regularization, params.settings);
 }
 
 QpFormulation::~QpFormulation() = default;
@@ -147,14 +162,17 @@ void QpFormulation::writeContactConsistency(const ContactSet& contacts) {
     const ContactState& s = contacts.state(c);
     A.middleRows<6>(6 * c) = s.J;
     // Only a contact that fully bears load is held: a ramping contact may still land or lift.
-    if (s.enabled && s.activation >= 1.0) {
+    if (s.enabled && s.activation >= 1.0 && first_level_ == nullptr) {
       lo.segment<6>(6 * c) = -s.Jdot_v.array() - bound;
       hi.segment<6>(6 * c) = -s.Jdot_v.array() + bound;
     } else {
+      // The prioritised solve sets its rows from the first level's optimum, in solve().
       lo.segment<6>(6 * c).setConstant(-kQpInfinity);
       hi.segment<6>(6 * c).setConstant(kQpInfinity);
     }
   }
+  if (first_level_ != nullptr)
+    first_level_->write(problem_, ContactLevelSource{eq_id_, torque_id_, collision_id_}, contacts);
 }
 
 Eigen::Ref<Eigen::MatrixXd> QpFormulation::selfCollisionMatrix() {
@@ -167,30 +185,59 @@ Eigen::Ref<Eigen::VectorXd> QpFormulation::selfCollisionLower() {
   return problem_.inequalityLower(collision_id_);
 }
 
-const QpResult& QpFormulation::solve() {
+const QpResult& QpFormulation::solveWithContactRows(WarmStart warm, double start_us) {
+  // The chain's primary, warm then once cold (the chain's own retry), and no secondary: a
+  // fallback that allocates is for the QP the controller cannot do without, not for an option
+  // that can be dropped.
+  const double budget = params_.settings.time_limit_us;
+  rows_solver_->setTimeLimit(budget);
+  if (first_level_ != nullptr) {
+    // The prioritised solve: the second level holds the first level's contact accelerations.
+    if (!first_level_->solve(budget)) return *first_level_->lastResult();
+    auto lo = problem_.inequalityLower(contact_id_);
+    auto hi = problem_.inequalityUpper(contact_id_);
+    const Eigen::VectorXd& a = first_level_->heldAcceleration();
+    const double tol = params_.contact_hold_tolerance;
+    for (int c = 0; c < static_cast<int>(a.size() / 6); ++c) {
+      if (!first_level_->held(c)) continue;
+      lo.segment<6>(6 * c) = a.segment<6>(6 * c).array() - tol;
+      hi.segment<6>(6 * c) = a.segment<6>(6 * c).array() + tol;
+    }
+    if (budget > 0.0) rows_solver_->setTimeLimit(remainingBudget(start_us));
+  }
   problem_.form(qp_);
+  const QpResult* r = &rows_solver_->solve(qp_, warm);
+  if (!r->solved() && r->status != QpStatus::kTimeLimit && warm == WarmStart::kFromPrevious)
+    r = &rows_solver_->solve(qp_, WarmStart::kNone);
+  return *r;
+}
+
+double QpFormulation::remainingBudget(double start_us) const {
+  return std::max(params_.settings.time_limit_us - (steadyClockUs() - start_us), 1.0);
+}
+
+const QpResult& QpFormulation::solve() {
   const WarmStart warm = warm_ ? WarmStart::kFromPrevious : WarmStart::kNone;
+  const bool budgeted = params_.settings.time_limit_us > 0.0;
+  const double start = budgeted ? steadyClockUs() : 0.0;
   contact_rows_released_ = false;
   if (contact_id_ < 0) {
+    problem_.form(qp_);
     result_ = &solver_->solve(qp_, warm);
   } else {
-    // With the rows: the chain's primary, warm then once cold (the chain's own retry), and no
-    // secondary: a fallback that allocates is for the QP the controller cannot do without, not
-    // for an option that can be dropped.
-    rows_solver_->setTimeLimit(params_.settings.time_limit_us);
-    result_ = &rows_solver_->solve(qp_, warm);
-    if (!result_->solved() && result_->status != QpStatus::kTimeLimit &&
-        warm == WarmStart::kFromPrevious)
-      result_ = &rows_solver_->solve(qp_, WarmStart::kNone);
-  }
-  if (!result_->solved() && result_->status != QpStatus::kTimeLimit && contact_id_ >= 0) {
-    // Held contacts, torque limits and the joint bounds can leave no solution: solve again with
-    // the contacts as Table 2's tasks only (the slack unbounded) rather than send the safe command.
-    problem_.inequalityLower(contact_id_).setConstant(-kQpInfinity);
-    problem_.inequalityUpper(contact_id_).setConstant(kQpInfinity);
-    problem_.form(qp_);
-    result_ = &solver_->solve(qp_, WarmStart::kNone);
-    contact_rows_released_ = true;
+    solver_->setTimeLimit(params_.settings.time_limit_us);
+    result_ = &solveWithContactRows(warm, start);
+    if (!result_->solved() && result_->status != QpStatus::kTimeLimit) {
+      // Held contacts, torque limits and the joint bounds can leave no solution: solve again
+      // with the contacts as Table 2's tasks only (the slack unbounded), by the whole chain,
+      // within what is left of the budget, rather than send the safe command.
+      problem_.inequalityLower(contact_id_).setConstant(-kQpInfinity);
+      problem_.inequalityUpper(contact_id_).setConstant(kQpInfinity);
+      problem_.form(qp_);
+      if (budgeted) solver_->setTimeLimit(remainingBudget(start));
+      result_ = &solver_->solve(qp_, WarmStart::kNone);
+      contact_rows_released_ = true;
+    }
   }
   if (result_->solved()) {
     warm_ = true;

@@ -7,6 +7,8 @@
 #include "whole_body_controller_impl.hpp"
 #include <Eigen/Geometry>
 
+#include "mcid/control/admittance_task.hpp"
+#include "mcid/control/frame_task.hpp"
 #include "mcid/core/errors.hpp"
 #include "mcid/model/all_terms.hpp"
 #include "mcid/planning/centroidal_reference.hpp"
@@ -111,7 +113,7 @@ WholeBodyController::Impl::Impl(const Model& m,
   std::vector<const Task*> task_views;
   for (const auto& t : tasks) task_views.push_back(t.get());
   formulation = std::make_unique<QpFormulation>(m, contacts, std::move(task_views),
-                                                self_collision.rows(), params.qp);
+                                                self_collision.rows(), params.qp, contactTasks());
   estimator_contacts.resize(static_cast<std::size_t>(contacts.size()));
   touchdown_anchor.assign(static_cast<std::size_t>(contacts.size()), Eigen::Vector3d::Zero());
   touchdown_anchored.assign(static_cast<std::size_t>(contacts.size()), 0);
@@ -126,6 +128,20 @@ WholeBodyController::Impl::Impl(const Model& m,
   int max_rows = 0;
   for (const auto& t : tasks) max_rows = std::max(max_rows, t->rows());
   task_residual_scratch = Eigen::VectorXd::Zero(max_rows);
+}
+
+std::vector<ContactLevelTask> WholeBodyController::Impl::contactTasks() const {
+  // The first level of the prioritised solve (issue 11.3): each contact's admittance task, and
+  // the pose task of the surface it is on.
+  std::vector<ContactLevelTask> out;
+  for (const auto& t : tasks) {
+    if (const auto* a = dynamic_cast<const AdmittanceTask*>(t.get()); a != nullptr)
+      out.push_back({a, a->contact()});
+    if (const auto* f = dynamic_cast<const FrameTask*>(t.get()); f != nullptr)
+      for (const EndEffector& e : effectors)
+        if (e.slot.slot == f->slot() && e.contact >= 0) out.push_back({f, e.contact});
+  }
+  return out;
 }
 
 void WholeBodyController::Impl::trackFrames() {

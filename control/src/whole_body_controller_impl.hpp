@@ -63,6 +63,8 @@ struct WholeBodyController::Impl {
   JointLimits joint_limits;
   SelfCollision self_collision;
   std::unique_ptr<QpFormulation> formulation;
+  /// Each contact's pose and admittance tasks (the prioritised solve's first level).
+  std::vector<ContactLevelTask> contactTasks() const;
   TorqueLaw torque_law;
   AntiWindup anti_windup;
   DcmBalance dcm;

@@ -66,16 +66,37 @@ TEST(ControllerParamsLoader, ContactWeightIsSelectableInTheMultiContactPreset) {
   EXPECT_EQ(p.feet.poseTaskWeight(), p.feet.pose.weight);
 }
 
-// Contacts as constraints with bounded slack (issue 11.3): off (0) in the preset, selectable.
-TEST(ControllerParamsLoader, ContactAccelerationBoundIsSelectableInTheMultiContactPreset) {
-  EXPECT_EQ(config::loadControllerParams(config::controllerPresetPath("multi_contact"))
-                .qp.contact_acceleration_bound,
-            0.0);
-  const ControllerParams p = config::loadControllerParams(
-      config::controllerPresetPath("multi_contact"), {"qp.contact_acceleration_bound=0.05"});
-  EXPECT_EQ(p.qp.contact_acceleration_bound, 0.05);
-  EXPECT_NE(errorOf("qp: {contact_acceleration_bound: -1}")
-                .find("qp.contact_acceleration_bound: contact_acceleration_bound must be >= 0"),
+// Contact consistency (issue 11.3): Table 2's tasks only in the preset; bounded slack and the
+// prioritised solve selectable; a bound only where it means something.
+TEST(ControllerParamsLoader, ContactConsistencyIsSelectableInTheMultiContactPreset) {
+  const ControllerParams d =
+      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
+  EXPECT_EQ(d.qp.contact_consistency, ContactConsistency::kTasks);
+  EXPECT_EQ(d.qp.contact_acceleration_bound, 0.0);
+  const ControllerParams b = config::loadControllerParams(
+      config::controllerPresetPath("multi_contact"),
+      {"qp.contact_consistency=bounded_slack", "qp.contact_acceleration_bound=0.05"});
+  EXPECT_EQ(b.qp.contact_consistency, ContactConsistency::kBoundedSlack);
+  EXPECT_EQ(b.qp.contact_acceleration_bound, 0.05);
+  const ControllerParams h = config::loadControllerParams(
+      config::controllerPresetPath("multi_contact"), {"qp.contact_consistency=hierarchical"});
+  EXPECT_EQ(h.qp.contact_consistency, ContactConsistency::kHierarchical);
+  EXPECT_EQ(h.qp.contact_hold_tolerance, 1e-6);
+  EXPECT_NE(errorOf("qp: {contact_consistency: bounded_slack}")
+                .find("qp.contact_consistency: contact_acceleration_bound must be > 0 with "
+                      "contact_consistency: bounded_slack"),
+            std::string::npos);
+  EXPECT_NE(errorOf("qp: {contact_acceleration_bound: 0.05}")
+                .find("qp.contact_acceleration_bound: contact_acceleration_bound must be > 0 "
+                      "with contact_consistency: bounded_slack and 0 otherwise "
+                      "(contact_consistency is tasks)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("qp: {contact_consistency: rigid}")
+                .find("qp.contact_consistency: expected one of tasks, bounded_slack, "
+                      "hierarchical, got"),
+            std::string::npos);
+  EXPECT_NE(errorOf("qp: {contact_hold_tolerance: 0}")
+                .find("qp.contact_hold_tolerance: contact_hold_tolerance must be > 0"),
             std::string::npos);
 }
 

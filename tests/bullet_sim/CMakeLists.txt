@@ -38,6 +38,9 @@ mcid_add_test(test_jvrc1_scenarios SOURCES test_jvrc1_scenarios.cpp
               LIBS nlohmann_json::nlohmann_json mcid::bullet_sim LABELS cli)
 mcid_add_test(test_jvrc1_scenarios_slow SOURCES test_jvrc1_scenarios_slow.cpp
               LIBS nlohmann_json::nlohmann_json mcid::bullet_sim LABELS slow TIMEOUT 1800)
+# Issue 11.3's contact-consistency options compared on the quadruple stance, `slow`.
+mcid_add_test(test_contact_consistency_slow SOURCES test_contact_consistency_slow.cpp
+              LIBS nlohmann_json::nlohmann_json mcid::bullet_sim LABELS slow TIMEOUT 900)
 # Section 5.2's multi-contact walk and its pushes (issue 11), `slow`.
 mcid_add_test(test_multi_contact_walk_slow SOURCES test_multi_contact_walk_slow.cpp
               LIBS nlohmann_json::nlohmann_json mcid::bullet_sim mcid::config LABELS slow TIMEOUT 3600)

@@ -11,74 +11,21 @@
 #include <vector>
 
 #include "seeded_rng.hpp"
+#include "two_soles_fixture.hpp"
 #include <gtest/gtest.h>
 
-#include "mcid/control/contact_set.hpp"
 #include "mcid/control/qp_formulation.hpp"
-#include "mcid/control/task.hpp"
-#include "mcid/model/all_terms.hpp"
-#include "mcid/model/configuration.hpp"
-#include "mcid/model/urdf_parser.hpp"
 
 namespace mcid::test {
 namespace {
 
-/// α̇ ≈ target on every coordinate (a stand-in for the controller's tasks).
-class AccelerationTarget final : public Task {
- public:
-  AccelerationTarget(int nv, Eigen::VectorXd target)
-      : Task("acceleration_target",
-             TaskSpace::kAcceleration,
-             nv,
-             nv,
-             1.0,
-             Eigen::VectorXd::Ones(nv)),
-        target_(std::move(target)) {}
-
+class QpFormulationTest : public TwoSolesFixture {
  protected:
-  double compute(const TaskContext&) override {
-    A().setIdentity();
-    b() = target_;
-    return 1.0;
-  }
-
- private:
-  Eigen::VectorXd target_;
-};
-
-std::vector<Eigen::Vector2d> solePolygon() {
-  return {{0.10, 0.05}, {-0.10, 0.05}, {-0.10, -0.05}, {0.10, -0.05}};
-}
-
-class QpFormulationTest : public ::testing::Test {
- protected:
-  QpFormulationTest()
-      : model_(buildModelFromUrdf(std::string(MCID_SOURCE_ROOT) +
-                                  "/data/robots/talos/talos_wbc.urdf")),
-        contacts_(
-            model_,
-            {{"left_sole", model_.frameIndex("left_sole_link"), solePolygon(), 0.7, -1, 0},
-             {"right_sole", model_.frameIndex("right_sole_link"), solePolygon(), 0.7, -1, 0}}),
-        nj_(model_.jointCount()) {
-    contacts_.setFrameSlots(0);
-    data_ = std::make_unique<Data>(model_, contacts_.trackedFrames());
-    references_ = TaskReferences(nj_, static_cast<int>(contacts_.trackedFrames().size()));
-    SeededRng rng(23);
-    q_ = randomConfiguration(model_, rng.engine(), 0.2);
-    v_ = rng.uniformVector(model_.nv(), -0.5, 0.5);
-    computeAllTerms(model_, *data_, q_, v_);
-    for (int c = 0; c < contacts_.size(); ++c) {
-      contacts_.state(c).enabled = true;
-      contacts_.state(c).activation = 1.0;
-    }
-    contacts_.updateKinematics(model_, *data_);
-    task_ = std::make_unique<AccelerationTarget>(model_.nv(),
-                                                 rng.uniformVector(model_.nv(), -2.0, 2.0));
+  QpFormulationTest() : TwoSolesFixture(23, 1.0) {
     QpFormulationParams params;
     params.solver = "active-set";
     formulation_ = std::make_unique<QpFormulation>(
         model_, contacts_, std::vector<const Task*>{task_.get()}, 0, params);
-    task_->update({model_, *data_, q_, v_, contacts_, references_, 1e-3});
     formulation_->writeTasks();
     formulation_->writeBounds(contacts_, Eigen::VectorXd::Constant(nj_, -1e3),
                               Eigen::VectorXd::Constant(nj_, 1e3));
@@ -97,13 +44,6 @@ class QpFormulationTest : public ::testing::Test {
            data_->h + u_c;
   }
 
-  Model model_;
-  ContactSet contacts_;
-  int nj_;
-  std::unique_ptr<Data> data_;
-  TaskReferences references_;
-  Eigen::VectorXd q_, v_;
-  std::unique_ptr<AccelerationTarget> task_;
   std::unique_ptr<QpFormulation> formulation_;
 };
 

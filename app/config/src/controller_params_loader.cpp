@@ -249,17 +249,28 @@ ControllerParams readControllerParams(const YamlNode& root) {
     const YamlNode q = root["qp"];
     q.allowOnly({"solver", "regularization", "release_regularization", "max_iterations",
                  "time_limit_us", "time_limit_fraction", "secondary_min_us", "ipopt_tolerance",
-                 "contact_acceleration_bound"});
+                 "contact_consistency", "contact_acceleration_bound", "contact_hold_tolerance"});
     p.qp.solver = q.getString("solver", p.qp.solver);
     if (p.qp.solver != "auto" && p.qp.solver != "active-set" && p.qp.solver != "ipopt")
       q["solver"].fail("expected auto, active-set or ipopt, got '" + p.qp.solver + "'");
     p.qp.regularization = q.getDouble("regularization", p.qp.regularization);
     p.qp.release_regularization =
         q.getDouble("release_regularization", p.qp.release_regularization);
+    p.qp.contact_consistency = q.getEnum("contact_consistency", p.qp.contact_consistency);
     p.qp.contact_acceleration_bound =
         q.getDouble("contact_acceleration_bound", p.qp.contact_acceleration_bound);
-    if (!(p.qp.contact_acceleration_bound >= 0.0))
-      q["contact_acceleration_bound"].fail("contact_acceleration_bound must be >= 0 (0: off)");
+    if (p.qp.contact_consistency == ContactConsistency::kBoundedSlack
+            ? !(p.qp.contact_acceleration_bound > 0.0)
+            : p.qp.contact_acceleration_bound != 0.0)
+      q[q.has("contact_acceleration_bound") ? "contact_acceleration_bound" : "contact_consistency"]
+          .fail(
+              "contact_acceleration_bound must be > 0 with contact_consistency: bounded_slack "
+              "and 0 otherwise (contact_consistency is " +
+              std::string(toString(p.qp.contact_consistency)) + ")");
+    p.qp.contact_hold_tolerance =
+        q.getDouble("contact_hold_tolerance", p.qp.contact_hold_tolerance);
+    if (!(p.qp.contact_hold_tolerance > 0.0))
+      q["contact_hold_tolerance"].fail("contact_hold_tolerance must be > 0");
     p.qp.settings.max_iterations = q.getInt("max_iterations", p.qp.settings.max_iterations);
     p.qp.settings.time_limit_us = q.getDouble("time_limit_us", p.qp.settings.time_limit_us);
     if (p.qp.settings.time_limit_us < 0.0)

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "mcid/control/contact_consistency_level.hpp"
 #include "mcid/control/contact_set.hpp"
 #include "mcid/control/qp_formulation_params.hpp"
 #include "mcid/control/task.hpp"
@@ -25,12 +26,15 @@ namespace mcid {
 class QpFormulation {
  public:
   /// `tasks` are not owned and must outlive the formulation; `self_collision_rows` rows of
-  /// inequalities over α̇ are reserved.
+  /// inequalities over α̇ are reserved. `contact_tasks` (among `tasks`: each contact's pose and
+  /// admittance tasks) are the first level of the prioritised solve, required when
+  /// params.contact_consistency is hierarchical, unused otherwise.
   QpFormulation(const Model& model,
                 const ContactSet& contacts,
                 std::vector<const Task*> tasks,
                 int self_collision_rows,
-                const QpFormulationParams& params);
+                const QpFormulationParams& params,
+                std::vector<ContactLevelTask> contact_tasks = {});
   ~QpFormulation();
 
   int nv() const { return nv_; }
@@ -49,8 +53,10 @@ class QpFormulation {
   void writeBounds(const ContactSet& contacts,
                    const Eigen::Ref<const Eigen::VectorXd>& joint_acc_lower,
                    const Eigen::Ref<const Eigen::VectorXd>& joint_acc_upper);
-  /// Contact-consistency rows (params.contact_acceleration_bound > 0): each fully active
-  /// contact's J α̇ + J̇ v within ±bound; free for contacts disabled or ramping.
+  /// Contact-consistency rows (params.contact_consistency, issue 11.3): bounded slack holds
+  /// each fully active contact's J α̇ + J̇ v within ±bound; the prioritised solve writes its
+  /// first level from the constraints written so far (call this last) and holds J α̇ at that
+  /// level's optimum in solve(). Free for contacts disabled or ramping.
   void writeContactConsistency(const ContactSet& contacts);
   /// Self-collision rows: A (rows × nv) α̇ ≥ lower.
   Eigen::Ref<Eigen::MatrixXd> selfCollisionMatrix();
@@ -60,10 +66,13 @@ class QpFormulation {
   /// contact-consistency rows, the QP with them goes to the solver chain's primary only (the
   /// in-house active-set solver, warm then cold: no fallback that allocates is started for an
   /// option), and a QP they make unsolvable is solved again without them by the whole chain.
+  /// Every solve of one call shares the chain's time budget (settings.time_limit_us).
   const QpResult& solve();
   /// Whether the last solve() had to drop the contact-consistency rows.
   bool contactRowsReleased() const { return contact_rows_released_; }
   void resetWarmStart() { warm_ = false; }
+  /// The prioritised solve's first level, or nullptr when contact_consistency is not hierarchical.
+  const ContactConsistencyLevel* firstLevel() const { return first_level_.get(); }
   /// The last solve's result, or nullptr before the first solve.
   const QpResult* lastResult() const { return result_; }
 
@@ -78,6 +87,9 @@ class QpFormulation {
   const DenseQp& denseQp() const { return qp_; }
 
  private:
+  const QpResult& solveWithContactRows(WarmStart warm, double start_us);
+  double remainingBudget(double start_us) const;
+
   int nv_, nrho_, nj_;
   std::vector<const Task*> tasks_;
   std::vector<Eigen::Index> task_ids_;
@@ -88,6 +100,7 @@ class QpFormulation {
   DenseQp qp_;
   std::unique_ptr<QpSolver> solver_;
   QpSolver* rows_solver_ = nullptr;  // the chain's primary (solver_ itself if it is no chain)
+  std::unique_ptr<ContactConsistencyLevel> first_level_;  // hierarchical only
   const QpResult* result_ = nullptr;
   bool warm_ = false;
   bool contact_rows_released_ = false;

@@ -6,20 +6,40 @@
 #include <memory>
 #include <string>
 
+#include "mcid/core/enum_names.hpp"
 #include "mcid/optimization/qp_settings.hpp"
 
 namespace mcid {
 
 class QpSolver;
 
+/// How the QP keeps held contacts from accelerating (issue 11.3; the paper has only Table 2's
+/// contact tasks). Each adds to the tasks, which stay in the QP.
+enum class ContactConsistency {
+  kTasks,         ///< Table 2's pose and admittance tasks only (the paper's)
+  kBoundedSlack,  ///< also −B ≤ J α̇ + J̇ v ≤ B for every fully active contact (B:
+                  ///< contact_acceleration_bound); dropped, with a re-solve, when unsolvable
+  kHierarchical,  ///< a prioritised solve: first the held contacts' accelerations as small as
+                  ///< the dynamics, torque limits and joint bounds allow, then the whole QP with
+                  ///< those accelerations held (contact_consistency_level.hpp)
+};
+MCID_ENUM_NAMES(ContactConsistency,
+                {ContactConsistency::kTasks, "tasks"},
+                {ContactConsistency::kBoundedSlack, "bounded_slack"},
+                {ContactConsistency::kHierarchical, "hierarchical"});
+
 struct QpFormulationParams {
   double regularization = 1e-6;         ///< γ of eq. 14
   double release_regularization = 1e3;  ///< weight on ρ of a contact at activation 0, ramped
-  /// Contact consistency (issue 11.3, not in the paper): 0 keeps the contacts as Table 2's tasks
-  /// only; > 0 also constrains every fully active contact's spatial acceleration J α̇ + J̇ v to
-  /// [−bound, bound] (m/s², rad/s²), so that the QP cannot buy CoM acceleration with contact
-  /// motions the closed chain cannot make (bounded slack around a rigid contact).
+  /// Contact consistency (issue 11.3, not in the paper): so that the QP cannot buy CoM
+  /// acceleration with contact motions the closed chain cannot make.
+  ContactConsistency contact_consistency = ContactConsistency::kTasks;
+  /// kBoundedSlack's B (m/s², rad/s², > 0 there; 0 otherwise): the slack around a rigid contact.
   double contact_acceleration_bound = 0.0;
+  /// kHierarchical: how closely the second level holds the first level's contact accelerations
+  /// (m/s², rad/s²); a two-sided row of this half-width, so that the first level's own solution
+  /// stays feasible within the solvers' tolerances.
+  double contact_hold_tolerance = 1e-6;
   std::string solver = "auto";  ///< "active-set", "ipopt" or "auto" (active-set, Ipopt fallback)
   QpSettings settings;
   /// When set, builds the solver chain instead of makeQpSolver(solver): a robot integration's own
