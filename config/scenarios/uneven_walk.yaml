@@ -14,8 +14,8 @@ controller:
     # The base yaw integrated from the gyro instead of the plan's (a deviation from the paper,
     # which merges the desired yaw; docs/control.md, "The uneven floor"): the tiles turn the
     # robot by 1-4 deg, which the plan's yaw does not see (6 of seeds 1-10 finished with the
-    # plan's yaw). Eq. 13 keeps the paper's planned anchors (with `anchor: touchdown` too, seed 2
-    # finishes and seed 1 falls).
+    # plan's yaw). Eq. 13's anchors and the centroidal re-plan are the preset's (touchdown, on;
+    # issue 10.5; docs/control.md, "The centroidal reference under the plan clock").
     estimator: {yaw: gyro}
     # A late landing keeps descending while the plan clock holds (section 5.1's enlarged phase):
     # a swing foot that trails its plan over a low tile is still 1-2 cm up when the 0.2 s hold
@@ -26,8 +26,9 @@ controller:
     # The flat walk's swing-foot tracking (issue 12.7, flat_walk.yaml; docs/control.md, "Swing-foot
     # tracking on the flat walk"): eq. 27's base bound sized to TALOS and Table 2's multi-contact
     # feet. With them seeds 1-10 succeed with realistic sensing, final CoM 2.0-3.1 cm (seed 7
-    # 2.5 cm, 5.5 cm before), the contact detection's +-0.2 s still absorbing the tiles' early
-    # and late landings (plan clock holding 0-133 ticks, catching up 500-1100 per walk).
+    # 2.5 cm, 5.5 cm before), with the preset's re-plan and touchdown anchors (issue 10.5)
+    # 0.4-1.6 cm, the contact detection's +-0.2 s still absorbing the tiles' early and late
+    # landings (plan clock holding 5-147 ticks, catching up 400-1000 per walk).
     anti_windup: {max_base_angular_acceleration_deg: [25, 25, 25]}
     tasks: {feet: {pose: {kp: 1000, kd: 100, weight: 10000}}}
 duration: 18.0

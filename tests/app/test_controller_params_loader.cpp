@@ -113,6 +113,25 @@ TEST(ControllerParamsLoader, SupportTargetIsSelectableInTheMultiContactPreset) {
             std::string::npos);
 }
 
+TEST(ControllerParamsLoader, JvrcOnesScaffoldWalkSoftensThePostureButTheWaist) {
+  // config/scenarios/jvrc1/scaffold_walk.yaml's controller.params, as a preset overlay reads them
+  const ControllerParams p = config::loadControllerParams(writeTempFile(
+      "controller.yaml",
+      "tasks: {posture: {kp: 100, kd: 20, joint_gains: {\"WAIST_*\": {kp: 800, kd: 200}}}}"));
+  EXPECT_EQ(p.posture.gains.kp, 100);
+  EXPECT_EQ(p.posture.gains.kd, 20);
+  ASSERT_EQ(p.posture.joint_gains.size(), 1u);
+  EXPECT_EQ(p.posture.joint_gains[0].first, "WAIST_*");
+  EXPECT_EQ(p.posture.joint_gains[0].second.kp, 800);
+  EXPECT_EQ(p.posture.joint_gains[0].second.kd, 200);
+  EXPECT_NE(errorOf("tasks: {posture: {joint_gains: {WAIST_R: {kp: 1}}}}")
+                .find("tasks.posture.joint_gains.WAIST_R: expected both kp and kd"),
+            std::string::npos);
+  EXPECT_NE(errorOf("tasks: {posture: {joint_gains: {WAIST_R: {kp: 1, kd: 1, ki: 1}}}}")
+                .find("tasks.posture.joint_gains.WAIST_R.ki: unknown key"),
+            std::string::npos);
+}
+
 TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
   EXPECT_NE(errorOf("tasks: {posture: {kp: 1, kpp: 2}}").find("tasks.posture.kpp: unknown key"),
             std::string::npos);
@@ -133,10 +152,21 @@ TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
             std::string::npos);
 }
 
-// Eq. 13's contact anchors: the paper's planned positions by default, touchdown on request.
+// Eq. 13's contact anchors: the paper's planned positions by default (the code's and the
+// multi-contact preset's), touchdown on request and in the bipedal preset, which also re-plans
+// the centroidal reference for the plan clock (issue 10.5; docs/control.md).
 TEST(ControllerParamsLoader, EstimatorAnchor) {
-  EXPECT_EQ(config::loadControllerParams(config::controllerPresetPath("bipedal")).estimator.anchor,
-            ContactAnchor::kPlanned);
+  const ControllerParams bipedal =
+      config::loadControllerParams(config::controllerPresetPath("bipedal"));
+  EXPECT_EQ(bipedal.estimator.anchor, ContactAnchor::kTouchdown);
+  EXPECT_TRUE(bipedal.transitions.centroidal_replan.enabled);
+  const ControllerParams multi_contact =
+      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
+  EXPECT_EQ(multi_contact.estimator.anchor, ContactAnchor::kPlanned);
+  EXPECT_FALSE(multi_contact.transitions.centroidal_replan.enabled);
+  EXPECT_EQ(
+      config::loadControllerParams(writeTempFile("default.yaml", "preset: x\n")).estimator.anchor,
+      ContactAnchor::kPlanned);
   const ControllerParams p =
       config::loadControllerParams(writeTempFile("anchor.yaml", "estimator: {anchor: touchdown}"));
   EXPECT_EQ(p.estimator.anchor, ContactAnchor::kTouchdown);
