@@ -240,6 +240,7 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
     const ScenarioRun run =
         runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_palms_table2",
                     "--set duration=1.6 --set controller.params.tasks.hands.local_cop.weight=10"
+                    " --set controller.params.qp.contact_consistency=tasks"
                     " --set controller.params.qp.contact_acceleration_bound=0 " +
                         kIdealPlant);
     ASSERT_EQ(run.exit_code, 1) << run.output;  // the plan does not finish in 1.6 s
