@@ -134,6 +134,37 @@ TEST(TickNoAlloc, FourContacts) {
   EXPECT_EQ(allocations, 0u);
 }
 
+/// 1000 ticks of the tick bench's four-contact stance (after 200 untimed) under the
+/// multi-contact preset with `consistency` (and `bound`): what the allocation proofs of issue
+/// 11.3's options count.
+struct FourContactRun {
+  std::size_t allocations = 0;
+  int held = 0, released = 0, fallbacks = 0;  ///< ticks with the contact rows held / dropped
+};
+
+FourContactRun runFourContacts(ContactConsistency consistency, double bound) {
+  const StandingSetup setup;
+  ControllerParams params =
+      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
+  params.qp.contact_consistency = consistency;
+  params.qp.contact_acceleration_bound = bound;
+  TickBenchSetup s = makeTickBenchSetup(setup.model, setup.robot, params, 4, 3.0);
+  for (int i = 0; i < 200; ++i) s.tick();
+  FourContactRun run;
+  for (int i = 0; i < 1000; ++i) {
+    s.plant->measure(s.measurements);
+    AllocationCounter count;
+    const TickStatus st = s.controller->update(s.measurements, s.output);
+    run.allocations += count.allocations();
+    EXPECT_TRUE(st.ok()) << i << ": " << toString(st.safety);
+    if (!st.ok()) break;
+    (s.controller->qpContactRowsReleased() ? run.released : run.held) += 1;
+    run.fallbacks += s.controller->lastQpResult().used_fallback;
+    s.plant->step(s.output.joint_torques, 1e-3);
+  }
+  return run;
+}
+
 // Issue 11.3's contact-consistency rows (qp.contact_consistency: bounded_slack): written per tick
 // into the rows reserved at construction. With the rows the QP goes to the chain's active-set
 // solver only; when they leave it unsolvable it is solved again without them by the whole chain
@@ -141,57 +172,23 @@ TEST(TickNoAlloc, FourContacts) {
 // some: both paths run here). Before, the first attempt went through the whole chain, and at
 // tick 263 Ipopt answered the QP with the rows (allocating, seconds per tick).
 TEST(TickNoAlloc, FourContactsWithTheContactConsistencyRows) {
-  const StandingSetup setup;
-  ControllerParams params =
-      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
-  params.qp.contact_consistency = ContactConsistency::kBoundedSlack;
-  params.qp.contact_acceleration_bound = 0.05;
-  TickBenchSetup s = makeTickBenchSetup(setup.model, setup.robot, params, 4, 3.0);
-  for (int i = 0; i < 200; ++i) s.tick();
-  std::size_t allocations = 0;
-  int held = 0, released = 0, fallbacks = 0;
-  for (int i = 0; i < 1000; ++i) {
-    s.plant->measure(s.measurements);
-    AllocationCounter count;
-    const TickStatus st = s.controller->update(s.measurements, s.output);
-    allocations += count.allocations();
-    ASSERT_TRUE(st.ok()) << i << ": " << toString(st.safety);
-    (s.controller->qpContactRowsReleased() ? released : held) += 1;
-    fallbacks += s.controller->lastQpResult().used_fallback;
-    s.plant->step(s.output.joint_torques, 1e-3);
-  }
-  EXPECT_EQ(allocations, 0u);
-  EXPECT_EQ(fallbacks, 0);
-  EXPECT_GT(held, 500);    // the rows are the solve most of the time,
-  EXPECT_GT(released, 0);  // and the proof covers the re-solve without them
-  std::printf("contact rows held on %d ticks, dropped on %d\n", held, released);
+  const FourContactRun run = runFourContacts(ContactConsistency::kBoundedSlack, 0.05);
+  EXPECT_EQ(run.allocations, 0u);
+  EXPECT_EQ(run.fallbacks, 0);
+  EXPECT_GT(run.held, 500);    // the rows are the solve most of the time,
+  EXPECT_GT(run.released, 0);  // and the proof covers the re-solve without them
+  std::printf("contact rows held on %d ticks, dropped on %d\n", run.held, run.released);
 }
 
 // Issue 11.3's prioritised solve (qp.contact_consistency: hierarchical): two active-set solves
 // per tick, the first level on its own workspace, both inside the proof; the second level never
 // needs the re-solve without the rows, since the first level's solution is feasible for it.
 TEST(TickNoAlloc, FourContactsWithThePrioritisedSolve) {
-  const StandingSetup setup;
-  ControllerParams params =
-      config::loadControllerParams(config::controllerPresetPath("multi_contact"));
-  params.qp.contact_consistency = ContactConsistency::kHierarchical;
-  TickBenchSetup s = makeTickBenchSetup(setup.model, setup.robot, params, 4, 3.0);
-  for (int i = 0; i < 200; ++i) s.tick();
-  std::size_t allocations = 0;
-  int released = 0, fallbacks = 0;
-  for (int i = 0; i < 1000; ++i) {
-    s.plant->measure(s.measurements);
-    AllocationCounter count;
-    const TickStatus st = s.controller->update(s.measurements, s.output);
-    allocations += count.allocations();
-    ASSERT_TRUE(st.ok()) << i << ": " << toString(st.safety);
-    released += s.controller->qpContactRowsReleased();
-    fallbacks += s.controller->lastQpResult().used_fallback;
-    s.plant->step(s.output.joint_torques, 1e-3);
-  }
-  EXPECT_EQ(allocations, 0u);
-  EXPECT_EQ(fallbacks, 0);
-  EXPECT_EQ(released, 0);
+  const FourContactRun run = runFourContacts(ContactConsistency::kHierarchical, 0.0);
+  EXPECT_EQ(run.allocations, 0u);
+  EXPECT_EQ(run.fallbacks, 0);
+  EXPECT_EQ(run.held, 1000);
+  EXPECT_EQ(run.released, 0);
 }
 
 TEST(TickNoAlloc, TheSafeCommandPaths) {
