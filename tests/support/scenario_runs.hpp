@@ -2,6 +2,7 @@
 // `mcid run` from tests: shipped scenarios, fresh output directories, summaries and logs.
 // Tests that include it link mcid::bullet_sim (the log reader).
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -22,11 +24,32 @@ inline std::string scenario(const std::string& name) {
   return sourceRoot() + "/config/scenarios/" + name;
 }
 
+/// The run directories of this test process, removed when its tests end without a failure: a
+/// walk's full-rate log is ~100 MB and the slow set makes dozens (1.2 GB per run of it, which
+/// filled a shared /tmp). A failing test's are kept for its diagnosis, and all of them with
+/// MCID_KEEP_TEST_RUNS set.
+class RunDirCleanup final : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Failed() || std::getenv("MCID_KEEP_TEST_RUNS")) return;
+    for (const auto& dir : dirs) {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  }
+  std::vector<std::filesystem::path> dirs;
+};
+
+/// Registered before main (an inline variable: once per test program), as gtest requires.
+inline RunDirCleanup* const kRunDirCleanup =
+    static_cast<RunDirCleanup*>(::testing::AddGlobalTestEnvironment(new RunDirCleanup));
+
 /// An empty directory name for this test process; `mcid run --out` creates it.
 inline std::string outDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("mcid_run_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
+  kRunDirCleanup->dirs.push_back(dir);
   return dir.string();
 }
 
