@@ -99,7 +99,7 @@ TEST(WbcBulletSlow, SurvivesTheIssuesPushesAtTheWaist) {
 TEST(WbcBulletSlow, ShiftsTheWeightByTheRatios) {
   const ScenarioRun run = runScenario("weight_shift.yaml", "weight_shift");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_LE(run.metric("ratio_error_steady_max"), 0.045);  // README: 0.037
+  EXPECT_LE(run.metric("ratio_error_steady_max"), 0.045);  // README: 0.041
   RecordProperty("ratio_error_steady_max",
                  ::testing::PrintToString(run.metric("ratio_error_steady_max")));
 }
