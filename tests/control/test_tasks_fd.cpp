@@ -422,6 +422,18 @@ TEST(TaskFactory, CoversEveryTaskTheControllerConfigures) {
 // What the factory cannot know: the PD parts, projections and masks of particular tasks.
 class TaskOracle : public ::testing::Test {
  protected:
+  /// A random state, and random joint position, velocity and acceleration targets (the posture
+  /// task's references).
+  const TaskReferences& randomJointTargets(SeededRng& rng) {
+    f_.randomState(rng);
+    const int nj = f_.model.jointCount();
+    TaskReferences& r = f_.references;
+    r.joint_position = rng.uniformVector(nj);
+    r.joint_velocity = rng.uniformVector(nj);
+    r.joint_acceleration = rng.uniformVector(nj);
+    return r;
+  }
+
   TaskFixture f_;
 };
 
@@ -449,12 +461,8 @@ TEST_F(TaskOracle, FrameTaskPdTermUsesTheRotationVectorError) {
 TEST_F(TaskOracle, PostureTaskIsPdOnTheJoints) {
   PostureTask task(f_.model, PostureTaskParams{});  // Table 2: PD 800, 200
   SeededRng rng(13);
-  f_.randomState(rng);
+  const TaskReferences& r = randomJointTargets(rng);
   const int nj = f_.model.jointCount();
-  TaskReferences& r = f_.references;
-  r.joint_position = rng.uniformVector(nj);
-  r.joint_velocity = rng.uniformVector(nj);
-  r.joint_acceleration = rng.uniformVector(nj);
   task.update(f_.context());
   const Eigen::VectorXd expected = 800.0 * (r.joint_position - f_.q.tail(nj)) +
                                    200.0 * (r.joint_velocity - f_.v.tail(nj)) +
@@ -484,12 +492,8 @@ TEST_F(TaskOracle, PostureTaskTakesPerJointGainsByNameAndPrefix) {
   params.joint_gains = {{"arm_*", {100.0, 20.0}}, {"torso_1_joint", {50.0, 5.0}}};
   PostureTask task(f_.model, params);
   SeededRng rng(15);
-  f_.randomState(rng);
+  const TaskReferences& r = randomJointTargets(rng);
   const int nj = f_.model.jointCount();
-  TaskReferences& r = f_.references;
-  r.joint_position = rng.uniformVector(nj);
-  r.joint_velocity = rng.uniformVector(nj);
-  r.joint_acceleration = rng.uniformVector(nj);
   task.update(f_.context());
   for (int j = 0; j < nj; ++j) {
     const std::string& name = f_.model.jointNames()[j];
