@@ -8,6 +8,7 @@ mcid_add_module(control
     src/contact_set.cpp
     src/task.cpp
     src/posture_task.cpp
+    src/task_shares.cpp
     src/frame_task.cpp
     src/zmp_com_task.cpp
     src/wrench_tasks.cpp

@@ -112,6 +112,15 @@ WholeBodyController::Impl::Impl(const Model& m,
   for (const auto& t : tasks) task_views.push_back(t.get());
   formulation = std::make_unique<QpFormulation>(m, contacts, std::move(task_views),
                                                 self_collision.rows(), params.qp);
+  if (!p.task_share_joints.empty()) {
+    std::vector<std::string> names;
+    for (const auto& t : tasks) {
+      names.push_back(t->name());
+      share_blocks.push_back(&t->block());
+      share_spaces.push_back(t->space());
+    }
+    task_shares = std::make_unique<TaskShares>(m, p.task_share_joints, std::move(names));
+  }
   estimator_contacts.resize(static_cast<std::size_t>(contacts.size()));
   touchdown_anchor.assign(static_cast<std::size_t>(contacts.size()), Eigen::Vector3d::Zero());
   touchdown_anchored.assign(static_cast<std::size_t>(contacts.size()), 0);
@@ -423,6 +432,7 @@ TickStatus WholeBodyController::update(const RobotMeasurements& m,
                m, dt, tau);
   } else {
     s.contacts.updateReferenceWrenches(s.formulation->generators());
+    if (s.task_shares) s.splitReferenceTorque(result);
     s.torque_law.computeTorques(d.M, d.h, s.formulation->contactGeneralizedForce(),
                                 s.formulation->acceleration(), dt, tau);
     if (!s.safe.clampToLimits(tau)) {
@@ -447,7 +457,18 @@ TickStatus WholeBodyController::update(const RobotMeasurements& m,
   return st;
 }
 
+void WholeBodyController::Impl::splitReferenceTorque(const QpResult& result) noexcept {
+  // A diagnosis only (params.task_share_joints): it allocates; a failure leaves NaN shares.
+  try {
+    task_shares->compute(formulation->denseQp(), result, share_blocks, share_spaces, data->M,
+                         formulation->contactMap(), data->h);
+  } catch (const std::exception&) {
+    task_shares->invalidate();
+  }
+}
+
 const TickStatus& WholeBodyController::lastStatus() const { return impl_->status; }
+const TaskShares* WholeBodyController::taskShares() const { return impl_->task_shares.get(); }
 const QpResult& WholeBodyController::lastQpResult() const {
   const QpResult* r = impl_->formulation->lastResult();
   return r != nullptr ? *r : impl_->empty_result;

@@ -22,6 +22,7 @@
 #include "mcid/control/safe_command.hpp"
 #include "mcid/control/self_collision.hpp"
 #include "mcid/control/task.hpp"
+#include "mcid/control/task_shares.hpp"
 #include "mcid/control/torque_law.hpp"
 #include "mcid/control/whole_body_controller.hpp"
 #include "mcid/model/data.hpp"
@@ -63,6 +64,9 @@ struct WholeBodyController::Impl {
   JointLimits joint_limits;
   SelfCollision self_collision;
   std::unique_ptr<QpFormulation> formulation;
+  std::unique_ptr<TaskShares> task_shares;  ///< only with params.task_share_joints
+  std::vector<const TaskBlock*> share_blocks;
+  std::vector<TaskSpace> share_spaces;
   TorqueLaw torque_law;
   AntiWindup anti_windup;
   DcmBalance dcm;
@@ -125,6 +129,8 @@ struct WholeBodyController::Impl {
                        Eigen::Ref<Eigen::VectorXd> tau);
   void logSignals();
   void logTaskResiduals(bool solved);
+  /// params.task_share_joints: the solved QP's reference torque split into task shares.
+  void splitReferenceTorque(const QpResult& result) noexcept;
 };
 
 }  // namespace mcid

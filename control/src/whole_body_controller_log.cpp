@@ -133,6 +133,13 @@ void WholeBodyController::registerLogSignals(LogRegistry& r) {
   for (std::size_t i = 0; i < s.tasks.size(); ++i)
     r.addScalar("residual_" + s.tasks[i]->name(),
                 &s.log_task_residual[static_cast<Eigen::Index>(i)]);
+  if (s.task_shares) {
+    const auto width = static_cast<int>(s.task_shares->labels().size());
+    for (std::size_t k = 0; k < s.task_shares->joints().size(); ++k)
+      r.addVector("share_" + s.task_shares->joints()[k],
+                  s.task_shares->values().data() + static_cast<Eigen::Index>(k) * width, width,
+                  s.task_shares->labels());
+  }
   r.addScalar("integral_base_norm", &s.log_integral_base_norm);
   r.addScalar("integral_joint_norm", &s.log_integral_joint_norm);
   r.addVector("integral_term", s.torque_law.integralTerm());

@@ -111,6 +111,16 @@ TEST(ControllerParamsLoader, JvrcOnesScaffoldWalkSoftensThePostureButTheWaist) {
             std::string::npos);
 }
 
+TEST(ControllerParamsLoader, DiagnosticsNameTheJointsWhoseTorqueIsSplitIntoTaskShares) {
+  EXPECT_TRUE(config::loadControllerParams(config::controllerPresetPath("bipedal"))
+                  .task_share_joints.empty());
+  const ControllerParams p = config::loadControllerParams(writeTempFile(
+      "controller.yaml", "diagnostics: {task_shares: [arm_left_2_joint, torso_2_joint]}"));
+  EXPECT_EQ(p.task_share_joints, (std::vector<std::string>{"arm_left_2_joint", "torso_2_joint"}));
+  EXPECT_NE(errorOf("diagnostics: {task_share: [a]}").find("diagnostics.task_share: unknown key"),
+            std::string::npos);
+}
+
 TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
   EXPECT_NE(errorOf("tasks: {posture: {kp: 1, kpp: 2}}").find("tasks.posture.kpp: unknown key"),
             std::string::npos);

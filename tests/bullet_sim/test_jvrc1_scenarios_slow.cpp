@@ -156,5 +156,28 @@ TEST(Jvrc1ScenariosSlow, ScaffoldWalkFinishesWhileTheArmsMeetTheGuardrails) {
   EXPECT_EQ(elbows_on_rails.size(), 2u);  // L_ELBOW_P_S and R_ELBOW_P_S
 }
 
+// The diagnosis behind it (docs/your_robot.md, docs/figures/jvrc1_scaffold_task_shares.png): with
+// the preset alone the QP's reference torque at the left shoulder roll, split into task shares,
+// is first the posture task's push back on the arm the rail pushed in, then the chest and swing
+// foot's tasks turning the chest with the arm.
+TEST(Jvrc1ScenariosSlow, WithThePresetTheChestAndSwingFootTasksPressTheElbowIntoTheRail) {
+  const ScenarioRun run = runScenario("jvrc1/scaffold_walk_table2.yaml", "jvrc1_scaffold_shares",
+                                      kRealisticSeedOne + " --duration 2.4");
+  ASSERT_EQ(run.exit_code, 1) << run.output;  // the criteria fail: the plan is not finished
+  const RunLog log = readRunLog(run.dir);
+  const auto at = [&](double t, const std::string& name) {
+    const std::vector<double>& time = log["time"];
+    const auto i =
+        static_cast<std::size_t>(std::lower_bound(time.begin(), time.end(), t) - time.begin());
+    return log["share_L_SHOULDER_R_" + name].at(i);
+  };
+  EXPECT_LT(at(1.9, "residual"), 1e-4);
+  EXPECT_NEAR(at(1.9, "posture"), 4.9, 1.0);  // N.m, the elbow on the rail
+  EXPECT_GT(at(1.9, "tau_ref"), 8.0);         // 9.9
+  EXPECT_NEAR(at(2.3, "chest"), 7.7, 1.5);
+  EXPECT_NEAR(at(2.3, "right_sole_pose"), 5.2, 1.5);
+  EXPECT_GT(at(2.3, "tau_ref"), 18.0);  // 21.4
+}
+
 }  // namespace
 }  // namespace mcid::test

@@ -10,6 +10,7 @@
 #include "wbc_fixture.hpp"
 #include <gtest/gtest.h>
 
+#include "mcid/control/task_shares.hpp"
 #include "mcid/testing/rigid_contact_plant.hpp"
 
 namespace mcid::test {
@@ -68,6 +69,34 @@ TEST_F(WbcRigidPlant, StandsOnThePlanWithFiniteTorquesWithinLimits) {
   }
   EXPECT_LT((plant_->centerOfMass() - com0).head<2>().norm(), 0.01);
   EXPECT_LT(plant_->velocity().norm(), 0.05);
+}
+
+// diagnostics.task_shares (task_shares.hpp): the split sums back to the QP's solution, and its
+// reference torque is the torque the controller sends (integral term off: τ = M α̇ + h − D ρ).
+TEST_F(WbcRigidPlant, TaskSharesSumToTheTorqueTheControllerSends) {
+  ControllerParams params = StandingSetup::defaultParams();
+  params.torque_law.integral_enabled = false;
+  params.task_share_joints = {"arm_left_2_joint", "leg_left_4_joint", "torso_2_joint"};
+  auto c = setup_->controller(params);
+  ASSERT_NE(c->taskShares(), nullptr);
+  EXPECT_EQ(setup_->controller()->taskShares(), nullptr);  // off by default
+  const TaskShares& shares = *c->taskShares();
+  const auto width = static_cast<Eigen::Index>(shares.labels().size());
+  ASSERT_EQ(shares.labels()[static_cast<std::size_t>(width) - 4], "constraints");
+  plant_->measure(measurements_);
+  c->start(measurements_);
+  for (int i = 0; i < 300; ++i) {
+    plant_->measure(measurements_);
+    ASSERT_EQ(c->update(measurements_, out_).safety, SafetyReason::kNone);
+    for (std::size_t k = 0; k < shares.joints().size(); ++k) {
+      const auto row = shares.values().segment(static_cast<Eigen::Index>(k) * width, width);
+      const double tau = tau_[setup_->model.jointIndex(shares.joints()[k])];
+      EXPECT_LT(row[width - 1], 1e-6) << "tick " << i;  // |Σ x_t + x_c − x|
+      EXPECT_NEAR(row[width - 2], tau, 1e-6 * (1.0 + std::abs(tau))) << "tick " << i;
+      EXPECT_NEAR(row.head(width - 2).sum(), tau, 1e-4 * (1.0 + std::abs(tau))) << "tick " << i;
+    }
+    plant_->step(tau_, 1e-3);
+  }
 }
 
 TEST_F(WbcRigidPlant, TickAllocatesNothing) {

@@ -224,7 +224,7 @@ ControllerParams loadControllerParams(const std::string& yaml_path,
 ControllerParams readControllerParams(const YamlNode& root) {
   root.allowOnly({"preset", "tasks", "torque_law", "anti_windup", "dcm", "estimator",
                   "joint_limits", "self_collision", "qp", "transitions", "safety",
-                  "measurement_check", "torque_limit_fraction"});
+                  "measurement_check", "torque_limit_fraction", "diagnostics"});
   ControllerParams p;
   p.preset = root.getString("preset", p.preset);
   if (root.has("tasks")) readTasks(root["tasks"], p);
@@ -256,6 +256,15 @@ ControllerParams readControllerParams(const YamlNode& root) {
         j.getDouble("velocity_fraction", p.joint_limits.velocity_fraction);
   }
   if (root.has("self_collision")) readSelfCollision(root["self_collision"], p.self_collision);
+  if (root.has("diagnostics")) {
+    const YamlNode d = root["diagnostics"];
+    d.allowOnly({"task_shares"});
+    if (d.has("task_shares")) {
+      const YamlNode joints = d["task_shares"];
+      for (std::size_t i = 0; i < joints.size(); ++i)
+        p.task_share_joints.push_back(joints.at(i).asString());
+    }
+  }
   if (root.has("qp")) {
     const YamlNode q = root["qp"];
     q.allowOnly({"solver", "regularization", "release_regularization", "max_iterations",

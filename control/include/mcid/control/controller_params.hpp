@@ -99,6 +99,10 @@ struct ControllerParams {
   SafeCommandParams safe_command;
   /// Fraction of the URDF effort limits the QP may command (eq. 21).
   double torque_limit_fraction = 1.0;
+  /// Joints whose QP reference torque is split into one share per task every tick and logged as
+  /// share_<joint>_<task> (diagnostics.task_shares; task_shares.hpp). Off (empty) by default: the
+  /// split allocates and costs a dense LU per tick.
+  std::vector<std::string> task_share_joints;
 };
 
 /// The QP chain's time budget, µs, that `params` give (0: none).

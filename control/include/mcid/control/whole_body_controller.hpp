@@ -22,6 +22,7 @@
 namespace mcid {
 
 struct DenseQp;
+class TaskShares;
 
 class Model;
 struct RobotConfig;
@@ -59,6 +60,8 @@ class WholeBodyController final : public Controller {
 
   /// The status of the last update().
   const TickStatus& lastStatus() const;
+  /// The last tick's split of the QP's reference torque (params.task_share_joints), or nullptr.
+  const TaskShares* taskShares() const;
   /// The QP result of the last tick that ran the QP (for diagnostics: its message).
   const QpResult& lastQpResult() const;
   const TickTiming& lastTiming() const;
