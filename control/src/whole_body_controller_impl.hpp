@@ -67,6 +67,8 @@ struct WholeBodyController::Impl {
   std::unique_ptr<TaskShares> task_shares;  ///< only with params.task_share_joints
   std::vector<const TaskBlock*> share_blocks;
   std::vector<TaskSpace> share_spaces;
+  /// Each contact's pose and admittance tasks (the prioritised solve's first level).
+  std::vector<ContactLevelTask> contactTasks() const;
   TorqueLaw torque_law;
   AntiWindup anti_windup;
   DcmBalance dcm;

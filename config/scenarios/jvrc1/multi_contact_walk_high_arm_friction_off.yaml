@@ -15,7 +15,7 @@ controller:
       base: {orientation: start}
       chest: {orientation: start, frame: WAIST_R_S}   # JVRC-1's chest link
       hands: {local_cop: {weight: 1.0e4}}   # change (1) above
-    qp: {contact_acceleration_bound: 0.2}   # change (2) above
+    qp: {contact_consistency: bounded_slack, contact_acceleration_bound: 0.2}   # change (2) above
   plan: ../../plans/jvrc1_multi_contact_high.yaml
   plan_first_phase: 1
 duration: 34.0   # the plan from its second phase: 33.5 s
