@@ -8,7 +8,7 @@ studies:
   - name: flat_walk
     scenario: ../scenarios/flat_walk.yaml
     sets: [controller.params.qp.time_limit_fraction=0]  # reproducible runs: docs/bullet_sim.md, "Determinism"
-    seeds: 200
+    seeds: 400
     noise: [1.0]
     latency: [1]
     pushes: {link: base_link, time: [3.0, 14.0], duration: 0.1, direction_deg: [0, 360], magnitude: 80}
@@ -16,7 +16,7 @@ studies:
   - name: quadruple_stance
     scenario: ../scenarios/stand_multi_contact.yaml
     sets: [controller.params.qp.time_limit_fraction=0]  # reproducible runs: docs/bullet_sim.md, "Determinism"
-    seeds: 200
+    seeds: 400
     duration: 8.0
     noise: [1.0]
     latency: [1]
