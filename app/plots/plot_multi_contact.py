@@ -105,15 +105,16 @@ def forces(rs, path):
     finish(fig, axes, "Figures 17-20: forces and ratios, null-space admittance (eq. 45) and eq. 42", path, ncol=2)
 
 
-def twist_about_normal(c, palm):
-    """The palm's rotation about its own normal since t = 0 (rad), from its true roll/pitch/yaw."""
+def rotations_since_start(c, palm):
+    """The palm's rotation since t = 0 in its own frame, per sample, from its true roll/pitch/yaw."""
     angles = [np.asarray(c[f"true_{palm}_{a}"]) for a in ("roll", "pitch", "yaw")]
     r0 = rotation(*(a[0] for a in angles))
-    out = np.empty(len(angles[0]))
-    for k in range(len(out)):
-        rel = r0.T @ rotation(*(a[k] for a in angles))
-        out[k] = np.arctan2(rel[1, 0], rel[0, 0])
-    return out
+    return [r0.T @ rotation(*(a[k] for a in angles)) for k in range(len(angles[0]))]
+
+
+def twist_about_normal(c, palm):
+    """The palm's rotation about its own normal since t = 0 (rad)."""
+    return np.array([np.arctan2(r[1, 0], r[0, 0]) for r in rotations_since_start(c, palm)])
 
 
 def lean(rs, path):
@@ -166,13 +167,7 @@ def palm_frame_wrenches(c, palm, kind):
 
 def roll_about_slope(c, palm):
     """The palm's rotation about its own x axis (along the slope) since t = 0 (rad)."""
-    angles = [np.asarray(c[f"true_{palm}_{a}"]) for a in ("roll", "pitch", "yaw")]
-    r0 = rotation(*(a[0] for a in angles))
-    out = np.empty(len(angles[0]))
-    for k in range(len(out)):
-        rel = r0.T @ rotation(*(a[k] for a in angles))
-        out[k] = np.arctan2(rel[2, 1], rel[2, 2])
-    return out
+    return np.array([np.arctan2(r[2, 1], r[2, 2]) for r in rotations_since_start(c, palm)])
 
 
 def palms(rs, path):

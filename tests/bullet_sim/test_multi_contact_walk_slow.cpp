@@ -214,6 +214,15 @@ double medianOver(const RunLog& log,
   return v[v.size() / 2];
 }
 
+/// The first 3.5 s of `file` on the ideal plant (LF's unloading and move; the plan unfinished, no
+/// fall), and its log.
+RunLog firstMovesOnTheIdealPlant(const std::string& file, const std::string& tag) {
+  const ScenarioRun run = runScenario(file, tag, "--set duration=3.5 " + kIdealPlant);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_FALSE(run.summary.value("fell", true)) << run.output;
+  return run.log();
+}
+
 // Issue 11.1 on JVRC-1, the diagnosis of what turns the fingertip palms on the 45° plates
 // (docs/control.md, "JVRC-1 on the 45° plates: what turns the palms"), over the first unloading
 // of LF and its move (1.0-3.5 s) of jvrc1/multi_contact_walk_high.yaml on the ideal plant:
@@ -258,11 +267,8 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
     EXPECT_LE(medianOver(log, "contact_points_left_palm", window(log, 1.3, 1.6)), 3.0);
   }
   {
-    const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_palms",
-                                        "--set duration=3.5 " + kIdealPlant);
-    ASSERT_EQ(run.exit_code, 1) << run.output;
-    EXPECT_FALSE(run.summary["fell"].get<bool>());
-    const RunLog log = run.log();
+    const RunLog log =
+        firstMovesOnTheIdealPlant("jvrc1/multi_contact_walk_high.yaml", "jvrc1_palms");
     const auto rows = window(log, 1.0, 3.5);
     for (const auto& [palm, joint] : palms) {
       const PalmLoad qp = palmLoad(log, palm, "ref"), ft = palmLoad(log, palm, "meas");
@@ -287,12 +293,8 @@ TEST(MultiContactWalkSlow, JvrcPalmTorsionIsTheWristYawFriction) {
     EXPECT_LE(medianOver(log, "contact_points_left_palm", window(log, 1.5, 3.5)), 3.0);
   }
   {
-    const ScenarioRun run =
-        runScenario("jvrc1/multi_contact_walk_high_arm_friction_off.yaml",
-                    "jvrc1_palms_frictionless_arms", "--set duration=3.5 " + kIdealPlant);
-    ASSERT_EQ(run.exit_code, 1) << run.output;
-    EXPECT_FALSE(run.summary["fell"].get<bool>());
-    const RunLog log = run.log();
+    const RunLog log = firstMovesOnTheIdealPlant(
+        "jvrc1/multi_contact_walk_high_arm_friction_off.yaml", "jvrc1_palms_frictionless_arms");
     const auto rows = window(log, 1.0, 3.5);
     for (const auto& [palm, joint] : palms) {
       const PalmLoad qp = palmLoad(log, palm, "ref"), ft = palmLoad(log, palm, "meas");
