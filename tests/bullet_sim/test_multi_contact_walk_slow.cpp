@@ -128,16 +128,153 @@ WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& rob
   return figures;
 }
 
+/// One hold of the plan clock (rate 0, section 5.1's late touchdown): when, for how long, the
+/// contact that lands (registered at the hold, not 0.1 s before it) and its largest F/T normal
+/// force during the hold.
+struct ClockHold {
+  double start = 0.0, duration = 0.0;
+  std::string contact;
+  double max_force = 0.0;
+};
+
+std::vector<ClockHold> clockHolds(const RunLog& log) {
+  const std::vector<std::string> all{"left_sole", "right_sole", "left_palm", "right_palm"};
+  const auto& t = log["time"];
+  const auto& rate = log["plan_clock_rate"];
+  std::vector<ClockHold> holds;
+  for (std::size_t i = 0; i < log.rows();) {
+    if (rate[i] > 1e-9) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < log.rows() && rate[end] <= 1e-9) ++end;
+    std::size_t before = i;
+    while (before > 0 && t[i] - t[before] < 0.1) --before;
+    ClockHold h;
+    h.start = t[i];
+    h.duration = t[std::min(end, log.rows() - 1)] - t[i];
+    for (const auto& c : all) {
+      if (log[c + "_enabled"][i] < 0.5 || log[c + "_enabled"][before] > 0.5) continue;
+      h.contact = c;
+      for (std::size_t k = i; k < end; ++k)
+        h.max_force = std::max(h.max_force, log[c + "_wrench_meas_fz"][k]);
+    }
+    holds.push_back(h);
+    i = end;
+  }
+  return holds;
+}
+
+/// The median share of the QP's ZMP modification (zmp_qp − zmp_des, where it exceeds 3 cm, after
+/// the first second) that the measured ZMP realises: (Δ_meas · Δ_qp) / |Δ_qp|².
+double realisedZmpShare(const RunLog& log) {
+  std::vector<double> share;
+  for (std::size_t k = 0; k < log.rows(); ++k) {
+    const double mx = log["zmp_qp_x"][k] - log["zmp_des_x"][k];
+    const double my = log["zmp_qp_y"][k] - log["zmp_des_y"][k];
+    const double m2 = mx * mx + my * my;
+    if (log["time"][k] < 1.0 || m2 < 0.03 * 0.03) continue;
+    share.push_back(((log["zmp_est_x"][k] - log["zmp_des_x"][k]) * mx +
+                     (log["zmp_est_y"][k] - log["zmp_des_y"][k]) * my) /
+                    m2);
+  }
+  if (share.empty()) return 0.0;
+  std::nth_element(share.begin(), share.begin() + static_cast<std::ptrdiff_t>(share.size() / 2),
+                   share.end());
+  return share[share.size() / 2];
+}
+
+int palmTimeouts(const std::vector<ClockHold>& holds, double max_shift) {
+  int n = 0;
+  for (const ClockHold& h : holds)
+    if (h.contact.find("palm") != std::string::npos && h.duration >= max_shift - 0.002) ++n;
+  return n;
+}
+
 TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   const ScenarioRun run = runScenario(kWalk, "multi_contact_walk");
   const WalkFigures f = expectTheWalkSucceeds(run);
   std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
               f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
-  // The README's figures (measured 4.3 mm, 0.016, 0.39, 2.2 mm), near their values.
-  EXPECT_LE(f.final_com_error, 0.008);
+  // The README's figures (measured 1.24 cm, 0.016, 0.39, 2.2 mm), near their values.
+  EXPECT_LE(f.final_com_error, 0.015);
   EXPECT_LE(f.worst_palm_error, 0.022);
   EXPECT_LE(f.worst_speed_ratio, 0.5);
   EXPECT_LE(f.worst_slip, 0.0035);
+  if (run.exit_code != 0) return;
+  const RunLog log = run.log();
+  // Issue 10.5 (docs/control.md, "The multi-contact walk under the plan clock"): at the preset's
+  // 10 N the clock detects the palms; 2 of the 6 palm landings still run to the 0.2 s timeout
+  // (the palm rests at <= 5 N), against 6 of 6 at 50 N (the test below).
+  EXPECT_LE(palmTimeouts(clockHolds(log), 0.2), 2);
+  // What stays open: of the ZMP modification the DCM feedback asks the QP for, the measured ZMP
+  // shows 0.15 (median; 0.08-0.19 over seeds 1-10 and every reference; the flat bipedal walk in
+  // single support 0.88).
+  const double share = realisedZmpShare(log);
+  std::printf("realised share of the ZMP modification %.3f\n", share);
+  EXPECT_LE(share, 0.25);
+  EXPECT_GE(share, 0.05);
+}
+
+// Issue 10.5's diagnosis of the multi-contact opt-out (docs/control.md, "The multi-contact walk
+// under the plan clock"), on the shipped walk with the bipedal preset's 50 N touchdown threshold
+// (the multi-contact preset's before): a palm lands at σ = 0 and the plan clock's hold freezes
+// its ratio ramp at 0, so the force that would end the hold is never asked for: every palm hold
+// runs to the 0.2 s timeout with the palm's F/T far below 50 N (measured: 6 of 6 palm landings,
+// <= 12 N). The clock does hold, so the re-plan departs from the plan there (their DCMs part by
+// 2.2 cm) while it is the plan within 0.1 mm before the first hold; the walk finishes 1.37 cm off,
+// the controller's estimate on its reference within 0.24 cm and the estimate 1.16 cm off the
+// true CoM (eq. 13 with the plan's yaw: the final figures of these walks are the estimate's).
+TEST(MultiContactWalkSlow, AtFiftyNewtonsEveryPalmHoldRunsToTheTimeout) {
+  const ScenarioRun run = runScenario(
+      kWalk, "multi_contact_50n", "--set controller.params.transitions.contact_force_threshold=50");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const RunLog log = run.log();
+  const std::vector<ClockHold> holds = clockHolds(log);
+  int palm_holds = 0;
+  double first_hold = 1e9;
+  for (const ClockHold& h : holds) {
+    first_hold = std::min(first_hold, h.start);
+    if (h.contact.find("palm") == std::string::npos) continue;
+    ++palm_holds;
+    EXPECT_NEAR(h.duration, 0.2, 0.002) << h.contact << " at " << h.start << " s";
+    EXPECT_LT(h.max_force, 20.0) << h.contact << " at " << h.start << " s";
+  }
+  EXPECT_EQ(palm_holds, 6);
+  EXPECT_EQ(palmTimeouts(holds, 0.2), 6);
+  double on_time = 0.0, parted = 0.0;
+  for (std::size_t k = 0; k < log.rows(); ++k) {
+    const double d = std::hypot(log["dcm_des_x"][k] - log["dcm_plan_x"][k],
+                                log["dcm_des_y"][k] - log["dcm_plan_y"][k]);
+    if (log["time"][k] < first_hold)
+      on_time = std::max(on_time, d);
+    else
+      parted = std::max(parted, d);
+  }
+  EXPECT_LE(on_time, 5e-4);
+  EXPECT_GE(parted, 0.015);
+  const auto at_end = [&](const std::string& a, const std::string& b) {
+    return std::hypot(log[a + "_x"].back() - log[b + "_x"].back(),
+                      log[a + "_y"].back() - log[b + "_y"].back());
+  };
+  std::printf("on time %.5f m, parted %.4f m, final: est - true %.4f m, des - est %.4f m\n",
+              on_time, parted, at_end("com_est", "true_com"), at_end("com_des", "com_est"));
+  EXPECT_LE(at_end("com_des", "com_est"), 0.005);
+  EXPECT_GE(at_end("com_est", "true_com"), 0.008);
+}
+
+// Issue 10.5: the seeds (sensor noise) on which the preset before the switch (the plan-time
+// reference, 50 N) fell, at 14.7 and 13.4 s, finish with the shipped preset (measured 0.78 and
+// 1.53 cm; over seeds 1-10, 10 of 10 finish within 3 cm against 5 of 10, docs/control.md).
+TEST(MultiContactWalkSlow, FinishesOnTheSeedsThePlanTimeReferenceFellOn) {
+  for (const int seed : {3, 4}) {
+    SCOPED_TRACE(seed);
+    const ScenarioRun run = runScenario(kWalk, "multi_contact_seed" + std::to_string(seed),
+                                        "--seed " + std::to_string(seed));
+    const WalkFigures f = expectTheWalkSucceeds(run);
+    EXPECT_LE(f.final_com_error, 0.02);
+  }
 }
 
 // Issue 11.6, the paper's ablation: the same walk with the original admittance of eq. 42 (no

@@ -4,6 +4,7 @@
 // 45° plates. Each assertion is what the scenario promises its user.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -265,6 +266,47 @@ TEST(WbcBulletSlow, WithTheReplanAndPlannedAnchorsTheEstimateDriftsAhead) {
   EXPECT_LE(run.metric("max_zmp_modification"), 0.08);
   EXPECT_LE(run.metric("final_com_error_xy"), 0.025);
   EXPECT_GE(run.metric("final_com_error_xy"), 0.014);
+}
+
+// Issue 10.5, why the entrance walk keeps the plan-time reference (docs/control.md, "The entrance
+// walk: δ at its bound after every hold"): with the re-plan its clock holds at nearly every
+// landing, and after each hold the re-plan's ZMP shift δ, steering the pendulum's DCM back to the
+// frozen plan's, runs into its constant 0.10 m bound on both axes (|p + δ − ZMP_plan| 0.144 m) and
+// puts the reference's ZMP outside the stance sole in single support. Measured at 0° of initial
+// yaw (a run that finishes; 4 of the 6 yaws fall): δ beyond 5 cm for 5.1 s of the walk, the
+// reference's ZMP outside the sole for 0.17 s; the flat walk with the re-plan 0.09 s and never.
+TEST(WbcBulletSlow, OnTheEntranceTheReplansZmpShiftLeavesTheStanceSole) {
+  const ScenarioRun run =
+      runScenario("entrance_walk.yaml", "entrance_replan",
+                  "--set controller.params.transitions.centroidal_replan.enabled=true"
+                  " --set controller.params.qp.time_limit_fraction=0");
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  const RunLog log = run.log();
+  const auto& t = log["time"];
+  double max_shift = 0.0, shifted = 0.0, outside = 0.0;
+  int holds = 0;
+  for (std::size_t k = 1; k < log.rows(); ++k) {
+    const double dt = t[k] - t[k - 1];
+    const double shift = std::hypot(log["zmp_des_x"][k] - log["zmp_plan_x"][k],
+                                    log["zmp_des_y"][k] - log["zmp_plan_y"][k]);
+    max_shift = std::max(max_shift, shift);
+    if (shift > 0.05) shifted += dt;
+    if (log["plan_clock_rate"][k] <= 1e-9 && log["plan_clock_rate"][k - 1] > 1e-9) ++holds;
+    const bool left = log["left_sole_enabled"][k] > 0.5, right = log["right_sole_enabled"][k] > 0.5;
+    if (left == right) continue;
+    const std::string sole = left ? "left_sole" : "right_sole";
+    if (log[sole + "_activation"][k] < 0.99) continue;
+    // The sole's 0.20 × 0.10 m polygon, axis-aligned at the walk's small yaw.
+    if (std::abs(log["zmp_des_x"][k] - log[sole + "_pos_des_x"][k]) > 0.10 ||
+        std::abs(log["zmp_des_y"][k] - log[sole + "_pos_des_y"][k]) > 0.05)
+      outside += dt;
+  }
+  std::printf("holds %d, max |zmp_des - zmp_plan| %.3f m, beyond 5 cm %.2f s, outside %.3f s\n",
+              holds, max_shift, shifted, outside);
+  EXPECT_GE(holds, 8);
+  EXPECT_GE(max_shift, 0.14);
+  EXPECT_GE(shifted, 3.5);
+  EXPECT_GE(outside, 0.1);
 }
 
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
