@@ -17,6 +17,7 @@
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/config/stance_loader.hpp"
 #include "mcid/model/configuration.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
 #include "mcid/planning/feasible_region.hpp"
@@ -95,7 +96,7 @@ BENCHMARK_CAPTURE(BM_FeasibleRegion,
 
 void BM_FeasibleRegionTorqueLimited(benchmark::State& state, LpBackend backend, EdgeOrder order) {
   const RobotConfig cfg = config::loadRobotConfig(config::defaultRobotConfigPath());
-  const Model model = buildModelFromUrdf(cfg.urdf_path);
+  const Model model = buildRobotModel(cfg);
   Data data(model);
   Eigen::VectorXd q = neutralConfiguration(model);
   q[2] = cfg.default_base_height;

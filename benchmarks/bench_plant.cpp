@@ -17,6 +17,7 @@
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/config/scenario_loader.hpp"
 #include "mcid/control/joint_hold_controller.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
 namespace {
@@ -31,7 +32,7 @@ struct StandingRig {
   explicit StandingRig(bool compliant)
       : scenario(mcid::config::loadScenario(std::string(MCID_SOURCE_ROOT) +
                                             "/config/scenarios/stand_hold.yaml")),
-        model(mcid::buildModelFromUrdf(scenario.robot.urdf_path)) {
+        model(mcid::buildRobotModel(scenario.robot)) {
     if (!compliant) scenario.plant.surface_compliance.clear();
     mcid::PlantOptions options;
     options.time_step = 1.0 / scenario.plant_hz;

@@ -14,6 +14,7 @@
 #include "mcid/config/paths.hpp"
 #include "mcid/config/plan_loader.hpp"
 #include "mcid/config/robot_config_loader.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/centroidal_replanner.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
@@ -26,7 +27,7 @@ namespace {
 void timeTicks(benchmark::State& state, const mcid::ControllerParams& params, int contacts) {
   const mcid::RobotConfig robot =
       mcid::config::loadRobotConfig(mcid::config::defaultRobotConfigPath());
-  const mcid::Model model = mcid::buildModelFromUrdf(robot.urdf_path);
+  const mcid::Model model = mcid::buildRobotModel(robot);
   mcid::TickBenchSetup s =
       mcid::makeTickBenchSetup(model, robot, params, contacts, 6.0);  // ≥ the 3200 ticks run
   for (int i = 0; i < 200; ++i) s.tick();

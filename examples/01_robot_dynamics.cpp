@@ -9,6 +9,7 @@
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/model/all_terms.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   const std::string robot_file =
       argc > 1 ? argv[1] : mcid::config::dataRoot() + "/config/robots/talos.yaml";
   const mcid::RobotConfig robot = mcid::config::loadRobotConfig(robot_file);
-  const mcid::Model model = mcid::buildModelFromUrdf(robot.urdf_path);
+  const mcid::Model model = mcid::buildRobotModel(robot);
 
   // The frames whose pose and Jacobian we want are chosen once; Data is the per-tick workspace.
   const mcid::FrameIndex sole = model.frameIndex(robot.surfaces.front().frame);

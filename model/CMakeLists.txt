@@ -3,6 +3,7 @@ mcid_add_module(model
     src/version.cpp
     src/model.cpp
     src/urdf_parser.cpp
+    src/robot_model.cpp
     src/mesh.cpp
     src/data.cpp
     src/configuration.cpp

@@ -16,6 +16,7 @@
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/config/scenario_loader.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/testing/tick_benchmark.hpp"
 
@@ -89,7 +90,7 @@ int bench(const BenchLine& line) {
   if (ticks <= 0) throw UsageError("--ticks must be > 0");
   const RobotConfig robot =
       config::loadRobotConfig(line.robot.value_or(config::defaultRobotConfigPath()));
-  const Model model = buildModelFromUrdf(robot.urdf_path);
+  const Model model = buildRobotModel(robot);
   const std::optional<FourContactStance> stance = stanceFor(model, robot, line.stance);
   nlohmann::json rows = nlohmann::json::array();
   if (!line.json)

@@ -19,6 +19,7 @@
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/config/stance_loader.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
 #include "mcid/planning/feasible_region.hpp"
@@ -267,7 +268,7 @@ int runPlan(const std::string& path,
   Json joint_names;
   if (robot_path) {
     const RobotConfig robot = config::loadRobotConfig(*robot_path);
-    model.emplace(buildModelFromUrdf(robot.urdf_path));
+    model.emplace(buildRobotModel(robot));
     PlanFeasibilitySettings settings;
     settings.ik.tolerance = 1e-5;  // as a scenario's initial_state IK
     settings.ik.limit_margin = limit_margin;

@@ -17,6 +17,7 @@
 #include "mcid/model/collision_extent.hpp"
 #include "mcid/model/data.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
 namespace mcid::cli {
@@ -65,7 +66,7 @@ struct ClearanceLine {
 int run(const ClearanceLine& line) {
   const std::string& path = onlyPositional(line.positionals, "SCENARIO.yaml");
   const Scenario s = config::loadScenario(path, line.sets);
-  const Model model = buildModelFromUrdf(s.robot.urdf_path);
+  const Model model = buildRobotModel(s.robot);
   Eigen::VectorXd q;
   WorldGeometry world;
   CollisionHullPoints hulls;  // the mesh colliders, as the plant builds them

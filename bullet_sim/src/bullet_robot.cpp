@@ -216,8 +216,8 @@ BulletRobot::BulletRobot(
     const Joint& joint = model.joint(j);
     const JointFrictionParams* friction = nullptr;
     if (config.friction_enabled) friction = &config.frictionFor(joint.name);
-    joints_.push_back(std::make_unique<JointConstraint>(body_.get(), j, friction, joint.lower,
-                                                        joint.upper, bullet_.solver()));
+    joints_.push_back(std::make_unique<JointConstraint>(
+        body_.get(), j, friction, joint.lower, joint.upper, bullet_.solver(), joint.armature));
     world_.addMultiBodyConstraint(joints_.back().get());
   }
 
@@ -228,6 +228,7 @@ BulletRobot::BulletRobot(
     parent.push_back(model.dofParent(k) >= dropped ? model.dofParent(k) - dropped : -1);
   mass_inverse_of_ = std::make_unique<TreeMassInverse>(parent, config.fixed_base ? 0 : 6);
   response_.setZero(6 + model.jointCount(), model.jointCount());
+  if (model.hasArmature()) link_M_.setZero(model.nv(), model.nv());
   setState(neutralConfiguration(model), Eigen::VectorXd::Zero(model.nv()));
 }
 
@@ -341,8 +342,17 @@ void BulletRobot::getState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::Vect
 }
 
 void BulletRobot::beginStep(const Eigen::Ref<const Eigen::VectorXd>& joint_torques,
-                            const Eigen::MatrixXd& M) {
+                            const Eigen::MatrixXd& M_model) {
   const int nj = model_.jointCount();
+  // Bullet's tree has no rotors: its responses come from the links' M; the joint rows add the
+  // armature (joint_row_solver.hpp).
+  const Eigen::MatrixXd* link_M = &M_model;
+  if (model_.hasArmature()) {
+    link_M_ = M_model;
+    link_M_.diagonal().tail(nj) -= model_.armature();
+    link_M = &link_M_;
+  }
+  const Eigen::MatrixXd& M = *link_M;
   if (body_->hasFixedBase()) {
     // Welded base: the joints see the joint block of M only.
     mass_inverse_of_->compute(M.bottomRightCorner(nj, nj));

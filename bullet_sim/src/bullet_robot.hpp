@@ -49,9 +49,11 @@ class BulletRobot {
   void getState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) const;
 
   /// Before a step: latch the friction levels, add the joint torques (model joint order).
-  /// `M` is the model's mass matrix at the current configuration; the joint rows take their
-  /// unit-impulse response M⁻¹ e_k from it (the same as Bullet's own articulated-body pass to
-  /// 1e-14, test_bullet_robot, and several times cheaper than 30 of those passes). Allocation-free.
+  /// `M` is the model's mass matrix at the current configuration (with the model's armature,
+  /// which is taken off again: Bullet's links have no rotors, the joint rows carry them); the
+  /// joint rows take their unit-impulse response M⁻¹ e_k from it (the same as Bullet's own
+  /// articulated-body pass to 1e-14, test_bullet_robot, and several times cheaper than 30 of those
+  /// passes). Allocation-free.
   void beginStep(const Eigen::Ref<const Eigen::VectorXd>& joint_torques, const Eigen::MatrixXd& M);
   /// The unit-impulse responses computed by the last beginStep, one column per joint in Bullet's
   /// velocity layout [ω; v_com; q̇] (tests compare them with Bullet's).
@@ -92,6 +94,7 @@ class BulletRobot {
   std::unique_ptr<TreeMassInverse>
       mass_inverse_of_;       // joint columns of M⁻¹ (joint block if welded)
   Eigen::MatrixXd response_;  // (6 + dofs) x joints
+  Eigen::MatrixXd link_M_;    // M without the armature (Bullet's links), when the model has one
   mutable btAlignedObjectArray<btQuaternion> scratch_q_;
   mutable btAlignedObjectArray<btVector3> scratch_v_;
 };

@@ -28,7 +28,8 @@ JointConstraint::JointConstraint(btMultiBody* body,
                                  const JointFrictionParams* friction,
                                  double lower,
                                  double upper,
-                                 JointRowSolver& solver)
+                                 JointRowSolver& solver,
+                                 double armature)
     : btMultiBodyConstraint(body,
                             body,
                             link,
@@ -41,6 +42,7 @@ JointConstraint::JointConstraint(btMultiBody* body,
       lower_(lower),
       upper_(upper),
       solver_(solver),
+      armature_(armature),
       level_(friction_.static_torque) {
   finalizeMultiDof();
 }
@@ -55,6 +57,7 @@ int JointConstraint::getIslandIdB() const { return islandOf(m_bodyB); }
 
 void JointConstraint::beginStep(const double* response) {
   if (has_friction_) level_ = stribeckLevel(friction_, m_bodyA->getJointVel(m_linkA));
+  rotor_velocity_ = m_bodyA->getJointVel(m_linkA);
   response_ = response;
 }
 
@@ -68,7 +71,7 @@ void JointConstraint::createConstraintRows(btMultiBodyConstraintArray&,
   const double reach = kLimitReach + std::abs(w) * dt;
   const bool near_lower = std::isfinite(lower_) && q - lower_ < reach;
   const bool near_upper = std::isfinite(upper_) && upper_ - q < reach;
-  if (!has_friction_ && !near_lower && !near_upper) return;
+  if (!has_friction_ && armature_ == 0.0 && !near_lower && !near_upper) return;
 
   JointRow row;
   row.owner = this;
@@ -95,6 +98,8 @@ void JointConstraint::createConstraintRows(btMultiBodyConstraintArray&,
   row.inv_mass = row.response[row.column];
   if (!(row.inv_mass > SIMD_EPSILON)) return;
   row.free_velocity = w;
+  row.rotor = armature_;
+  row.rotor_velocity = rotor_velocity_;
   if (has_friction_) {
     row.stick = level_ * dt;
     row.viscous = friction_.viscous * dt;
@@ -114,11 +119,12 @@ void JointConstraint::createConstraintRows(btMultiBodyConstraintArray&,
 
 void JointConstraint::finishStep(const JointRow& row) {
   // The friction part of the row's impulse: sliding, eq. 50 at the final velocity; sticking, up
-  // to S; the limits supply the rest.
+  // to S; the rotor took -Ia (ω - ω_p) of it and the limits supply the rest.
   if (!has_friction_) return;
+  const double rotor_impulse = -row.rotor * (row.velocity - row.rotor_velocity);
   friction_impulse_ = row.velocity != 0.0
                           ? -(std::copysign(row.stick, row.velocity) + row.viscous * row.velocity)
-                          : std::clamp(row.impulse, -row.stick, row.stick);
+                          : std::clamp(row.impulse - rotor_impulse, -row.stick, row.stick);
 }
 
 }  // namespace mcid::detail

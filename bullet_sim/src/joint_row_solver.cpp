@@ -34,10 +34,12 @@ btScalar JointRowSolver::solveSingleIteration(int iteration,
   for (JointRow& r : rows_) {
     double* dv = &m_data.m_deltaVelocities[r.velocity_index];
     const double w0 = r.free_velocity + dv[r.column] - r.inv_mass * r.impulse;  // without this row
+    const double b = w0 + r.inv_mass * r.rotor * r.rotor_velocity;              // = w0 when Ia = 0
     double w = 0.0;
     const double stick_range = r.inv_mass * r.stick;
-    if (std::abs(w0) > stick_range)
-      w = (w0 - std::copysign(stick_range, w0)) / (1.0 + r.inv_mass * r.viscous);
+    if (std::abs(b) > stick_range)
+      w = (b - std::copysign(stick_range, b)) /
+          (1.0 + r.inv_mass * r.viscous + r.inv_mass * r.rotor);
     w = std::clamp(w, r.min_velocity, r.max_velocity);
     const double impulse = (w - w0) / r.inv_mass;
     const double delta = impulse - r.impulse;

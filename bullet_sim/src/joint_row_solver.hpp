@@ -8,11 +8,17 @@
 // rows (a bounded row for Coulomb, a soft row for viscous friction, one per limit) would take
 // four. The 1-D problem, for ω the joint velocity after the step and ω₀ the velocity the rest of
 // the system leaves it:
-//   min ½ (ω - ω₀)² / A + S |ω| + ½ V ω²   s.t.  ω_min <= ω <= ω_max,
-// A the joint's inverse effective inertia, S = level·dt (Coulomb/Stribeck), V = v·dt (viscous),
-// [ω_min, ω_max] the velocities the limits allow. It is convex, so its solution is the
-// unconstrained minimiser — 0 if |ω₀| <= A S (sticking), else (ω₀ - sgn(ω₀) A S) / (1 + A V) —
-// clamped to [ω_min, ω_max]; the row's impulse is (ω - ω₀) / A.
+//   min ½ (ω - ω₀)² / A + ½ Ia (ω - ω_p)² + S |ω| + ½ V ω²   s.t.  ω_min <= ω <= ω_max,
+// A the joint's inverse effective inertia (Bullet's links only), Ia the drive's reflected rotor
+// inertia (Joint::armature) and ω_p the joint velocity at the step's start (the rotor, geared
+// rigidly to the joint, keeps its momentum Ia ω_p unless the row's impulse changes it), S =
+// level·dt (Coulomb/Stribeck), V = v·dt (viscous), [ω_min, ω_max] the velocities the limits
+// allow. It is convex, so its solution is the unconstrained minimiser — with b = ω₀ + A Ia ω_p:
+// 0 if |b| <= A S (sticking), else (b - sgn(b) A S) / (1 + A V + A Ia) — clamped to [ω_min,
+// ω_max]; the row's link-side impulse is (ω - ω₀) / A, of which -Ia (ω - ω_p) moved the rotor.
+// With Ia = 0 this is the rows' problem without a rotor, bit for bit. Up to the rotors'
+// gyroscopic terms (neglected, as MuJoCo's `armature` does) the rows make the tree's joint-space
+// inertia M + diag(Ia), implicitly: stable for any Ia against the link inertia.
 
 #include <vector>
 
@@ -34,6 +40,8 @@ struct JointRow {
   double free_velocity = 0.0;        // before any constraint impulse of this step
   double stick = 0.0;                // S = Coulomb/Stribeck level * dt
   double viscous = 0.0;              // V = v * dt
+  double rotor = 0.0;                // Ia, the drive's reflected rotor inertia
+  double rotor_velocity = 0.0;       // ω_p, the joint velocity at the step's start
   double min_velocity = -1e300, max_velocity = 1e300;  // allowed by the limits
   double impulse = 0.0;                                // accumulated over the iterations
   double velocity = 0.0;  // the row's solution ω at its last visit (exactly 0 when sticking)

@@ -41,6 +41,8 @@ void massMatrixFromComposites(const Model& model, Data& data) {
       data.M(i, k) = data.M(k, i);
     }
   }
+  // The drives' reflected rotor inertia on the joints' diagonal (Joint::armature).
+  if (model.hasArmature()) data.M.diagonal().tail(model.jointCount()) += model.armature();
 }
 
 void coriolisFromComposites(const Model& model, Data& data) {

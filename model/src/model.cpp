@@ -77,6 +77,9 @@ Model::Model(std::string name,
       j.axis /= axis_norm;
       MCID_THROW_UNLESS(!(j.lower > j.upper), ModelError, "model '", name_, "': joint '", j.name,
                         "': lower limit ", j.lower, " > upper limit ", j.upper);
+      MCID_THROW_UNLESS(std::isfinite(j.armature) && j.armature >= 0.0, ModelError, "model '",
+                        name_, "': joint '", j.name, "': armature must be finite and >= 0, got ",
+                        j.armature);
       children_[b.parent].push_back(i);
     }
     MCID_THROW_UNLESS(j.placement.rotation.allFinite() && j.placement.translation.allFinite(),
@@ -120,13 +123,16 @@ Model::Model(std::string name,
   upper_.resize(joints);
   velocity_limit_.resize(joints);
   effort_limit_.resize(joints);
+  armature_.resize(joints);
   for (JointIndex k = 0; k < joints; ++k) {
     const Joint& j = joint(k);
     lower_[k] = j.lower;
     upper_[k] = j.upper;
     velocity_limit_[k] = j.velocity_limit;
     effort_limit_[k] = j.effort_limit;
+    armature_[k] = j.armature;
   }
+  has_armature_ = (armature_.array() != 0.0).any();
 
   for (FrameIndex f = 0; f < frameCount(); ++f) {
     const Frame& fr = frames_[f];
@@ -173,6 +179,21 @@ Model Model::withGravity(const Eigen::Vector3d& gravity) const {
   MCID_THROW_UNLESS(gravity.allFinite(), ModelError, "model '", name_,
                     "': gravity must be finite, got ", gravity.transpose());
   copy.gravity_ = gravity;
+  return copy;
+}
+
+Model Model::withArmature(const Eigen::VectorXd& armature) const {
+  MCID_THROW_UNLESS(armature.size() == jointCount(), ModelError, "model '", name_,
+                    "': ", armature.size(), " armatures for ", jointCount(), " joints");
+  Model copy = *this;
+  for (JointIndex k = 0; k < jointCount(); ++k) {
+    MCID_THROW_UNLESS(std::isfinite(armature[k]) && armature[k] >= 0.0, ModelError, "model '",
+                      name_, "': joint '", joint_names_[k],
+                      "': armature must be finite and >= 0, got ", armature[k]);
+    copy.bodies_[k + 1].joint.armature = armature[k];
+  }
+  copy.armature_ = armature;
+  copy.has_armature_ = (armature.array() != 0.0).any();
   return copy;
 }
 

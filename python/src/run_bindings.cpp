@@ -13,6 +13,7 @@
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/runner/scenario_run.hpp"
 #include "mcid/testing/tick_benchmark.hpp"
@@ -83,7 +84,7 @@ py::list benchTick(long ticks, const std::optional<std::string>& robot_file) {
   MCID_THROW_UNLESS(ticks > 0, InputError, "ticks must be > 0");
   const RobotConfig robot =
       config::loadRobotConfig(robot_file.value_or(config::defaultRobotConfigPath()));
-  const Model model = buildModelFromUrdf(robot.urdf_path);
+  const Model model = buildRobotModel(robot);
   py::list rows;
   for (int contacts : {2, 4}) {
     const ControllerParams params = config::loadControllerParams(

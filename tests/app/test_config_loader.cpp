@@ -6,9 +6,12 @@
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/core/errors.hpp"
 #include "mcid/model/com.hpp"
+#include "mcid/model/configuration.hpp"
 #include "mcid/model/data.hpp"
+#include "mcid/model/dynamics.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 
@@ -61,7 +64,7 @@ TEST(RobotConfigLoader, DefaultPosturesStandFlatOnTheSolesWithTheCoMAboveThem) {
   for (const char* robot : {"talos", "jvrc1"}) {
     const RobotConfig cfg =
         config::loadRobotConfig(sourceRoot() + "/config/robots/" + robot + ".yaml");
-    const Model model = buildModelFromUrdf(cfg.urdf_path);
+    const Model model = buildRobotModel(cfg);
     const Eigen::VectorXd q = defaultStandingConfiguration(model, cfg);
     Data data(model);
     forwardKinematics(model, data, q);
@@ -120,6 +123,57 @@ TEST(RobotConfigLoader, ClockwisePolygonIsRejected) {
                            "\nsurfaces:\n  - {name: s, frame: f, vertices: [[0,0],[0,1],[1,0]]}\n");
   EXPECT_NE(msg.find("surfaces[0].vertices: polygon must be counter-clockwise"), std::string::npos)
       << msg;
+}
+
+TEST(RobotConfigLoader, ArmatureReachesTheModelsMassMatrixDiagonalOnly) {
+  // `armature:` adds Ia to the joint's diagonal entry of M and changes nothing else (CRBA).
+  const std::string path =
+      writeTempFile("robot_armature.yaml", "name: r\nurdf: " + urdf() +
+                                               "\nsurfaces: []\narmature: {default: 0.05, joints: "
+                                               "{arm_left_4_joint: 0.3}}\n");
+  const RobotConfig cfg = config::loadRobotConfig(path);
+  const Model with = buildRobotModel(cfg);
+  const Model without = buildModelFromUrdf(cfg.urdf_path);
+  ASSERT_TRUE(with.hasArmature());
+  EXPECT_FALSE(without.hasArmature());
+  const int elbow = with.jointIndex("arm_left_4_joint");
+  Eigen::VectorXd expected = Eigen::VectorXd::Constant(with.jointCount(), 0.05);
+  expected[elbow] = 0.3;
+  EXPECT_EQ(with.armature(), expected);
+  const Eigen::VectorXd q = neutralConfiguration(with);
+  Data a(with), b(without);
+  forwardKinematics(with, a, q);
+  forwardKinematics(without, b, q);
+  computeMassMatrix(with, a);
+  computeMassMatrix(without, b);
+  Eigen::MatrixXd difference = a.M - b.M;
+  EXPECT_NEAR(difference(6 + elbow, 6 + elbow), 0.3, 1e-12);
+  difference.diagonal().tail(with.jointCount()) -= expected;
+  EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(RobotConfigLoader, BadArmatureIsNamed) {
+  const auto negative =
+      errorOf("name: r\nurdf: " + urdf() + "\nsurfaces: []\narmature: {default: -0.1}\n");
+  EXPECT_NE(negative.find("armature.default: armature must be finite and >= 0"), std::string::npos)
+      << negative;
+  const auto typo =
+      errorOf("name: r\nurdf: " + urdf() + "\nsurfaces: []\narmature: {joint: {a: 1}}\n");
+  EXPECT_NE(typo.find("armature.joint: unknown key"), std::string::npos) << typo;
+  // A joint the URDF lacks: named, with the closest known name, when the model is built.
+  const std::string path = writeTempFile(
+      "robot_armature_unknown.yaml",
+      "name: r\nurdf: " + urdf() + "\nsurfaces: []\narmature: {joints: {arm_left_4_jiont: 0.1}}\n");
+  const RobotConfig cfg = config::loadRobotConfig(path);
+  try {
+    buildRobotModel(cfg);
+    ADD_FAILURE() << "an unknown armature joint was accepted";
+  } catch (const ModelError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("armature.joints: unknown joint 'arm_left_4_jiont'"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("did you mean 'arm_left_4_joint'"), std::string::npos) << msg;
+  }
 }
 
 TEST(RobotConfigLoader, MalformedYamlNamesLine) {

@@ -15,6 +15,9 @@ target_include_directories(test_bullet_robot PRIVATE ${MCID_BULLET_SIM_PRIVATE})
 mcid_add_test(test_plant_sensors SOURCES test_plant_sensors.cpp LIBS mcid::bullet_sim mcid::config)
 mcid_add_test(test_plant_realism SOURCES test_plant_realism.cpp LIBS mcid::bullet_sim mcid::config)
 mcid_add_test(test_plant_dynamics SOURCES test_plant_dynamics.cpp LIBS mcid::bullet_sim mcid::config)
+# The plant's armature against MuJoCo's (tests/model's oracle).
+mcid_add_test(test_plant_armature SOURCES test_plant_armature.cpp
+              LIBS mcid::bullet_sim mcid::config mcid_model_test_utils)
 mcid_add_test(test_joint_hold_controller SOURCES test_joint_hold_controller.cpp LIBS mcid::bullet_sim mcid::config)
 mcid_add_test(test_scenario_loader SOURCES test_scenario_loader.cpp LIBS mcid::config)
 # `mcid run` end to end; the 10 s and 5 s stands are `slow` (excluded from the default set).

@@ -1,5 +1,7 @@
 // Joint friction (eq. 50, Table 1) as simulated in Bullet, on hand-built one-link btMultiBody rigs:
-// sticking below tau_S, the eq. 50 acceleration above it, no chattering, no drift, no sign flips.
+// sticking below tau_S, the eq. 50 acceleration above it, no chattering, no drift, no sign flips;
+// the same row with a drive's reflected rotor inertia (armature): the closed-form pendulum period
+// with I + Ia, eq. 50 on I + Ia, sticking and stopping.
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -31,7 +33,9 @@ struct PendulumRig {
               double mass,
               double com_offset,
               double inertia_com,
-              const JointFrictionParams& params) {
+              const JointFrictionParams& params,
+              double armature = 0.0,
+              bool with_friction = true) {
     body = std::make_unique<btMultiBody>(1, 1.0, btVector3(0.1, 0.1, 0.1), true, false);
     const btVector3 inertia(inertia_com, inertia_com, inertia_com);
     body->setupRevolute(0, mass, inertia, -1, btQuaternion::getIdentity(), axis, btVector3(0, 0, 0),
@@ -52,8 +56,9 @@ struct PendulumRig {
     btAlignedObjectArray<btQuaternion> scratch_q;
     btAlignedObjectArray<btVector3> scratch_v;
     body->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
-    friction = std::make_unique<detail::JointConstraint>(body.get(), 0, &params, -INFINITY,
-                                                         INFINITY, world.solver());
+    friction =
+        std::make_unique<detail::JointConstraint>(body.get(), 0, with_friction ? &params : nullptr,
+                                                  -INFINITY, INFINITY, world.solver(), armature);
     world.world().addMultiBodyConstraint(friction.get());
     inertia_about_axis = inertia_com + mass * com_offset * com_offset;
   }
@@ -216,6 +221,85 @@ TEST(JointFriction, StopsAndStaysStoppedWhenTorqueIsRemoved) {
   for (int k = 0; k < 2000; ++k) rig.step(1.0);  // below tau_S
   EXPECT_NEAR(rig.q(), q_stop, 1e-12);
   EXPECT_NEAR(rig.qd(), 0.0, 1e-12);
+}
+
+/// Time of the `n`-th sign change of the joint velocity (linear interpolation between ticks).
+double velocityZeroCrossing(PendulumRig& rig, int n, int max_steps) {
+  double previous = 0.0;
+  for (int k = 0; k < max_steps; ++k) {
+    rig.step(0.0);
+    const double w = rig.qd();
+    if (k > 0 && w * previous < 0.0 && --n == 0)
+      return kDt * (k + 1) - kDt * w / (w - previous);  // (k + 1) dt at w, k dt at previous
+    previous = w;
+  }
+  return -1.0;
+}
+
+TEST(JointRotor, PendulumPeriodIsTheClosedFormWithTheReflectedInertia) {
+  // A pendulum released at rest with its COM level with the axis swings ±π/2 about the vertical:
+  // T = 4 sqrt((I + Ia) / (m g l)) K(sin(π/4)), K the complete elliptic integral of the first
+  // kind, K(1/√2) = 1.8540746773. The rotor enters only through I + Ia: a rotor with 3 I
+  // doubles the period.
+  constexpr double kEllipticK = 1.8540746773013719, m = 1.0, l = 0.3;
+  double period[2] = {0.0, 0.0};
+  const double rotors[2] = {0.0, 0.3};
+  for (int i = 0; i < 2; ++i) {
+    PendulumRig rig(btVector3(0, 1, 0), m, l, 0.01, kTable1, rotors[i], false);
+    const double inertia = rig.inertia_about_axis + rotors[i];  // 0.1 + Ia
+    period[i] = velocityZeroCrossing(rig, 2, 10000);
+    const double expected = 4.0 * std::sqrt(inertia / (m * 9.81 * l)) * kEllipticK;
+    RecordProperty(i == 0 ? "period_no_rotor_s" : "period_rotor_s",
+                   ::testing::PrintToString(period[i]));
+    EXPECT_NEAR(period[i], expected, 2e-3 * expected) << "Ia = " << rotors[i];
+  }
+  EXPECT_NEAR(period[1] / period[0], 2.0, 2e-3);  // sqrt((0.1 + 0.3) / 0.1)
+}
+
+TEST(JointRotor, SlidesAsEq50PredictsOnTheLinkAndRotorInertia) {
+  // Vertical axis: (I + Ia) dw/dt = tau - tau_f(w); the friction the row reports is eq. 50's.
+  const double rotor = 0.2;
+  PendulumRig rig(btVector3(0, 0, 1), 1.0, 0.3, 0.01, kTable1, rotor);
+  const double tau = 8.0, inertia = rig.inertia_about_axis + rotor;
+  const int steps = 4000;
+  const auto reference = referenceVelocity(kTable1, inertia, tau, steps);
+  double max_timing_excess = 0.0, max_torque_err = 0.0, max_balance_err = 0.0, previous = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double tau_f = rig.step(tau);
+    const double w = rig.qd();
+    max_balance_err =
+        std::max(max_balance_err, std::abs(inertia * (w - previous) / kDt - (tau + tau_f)));
+    previous = w;
+    const double slope = (tau - frictionTorque(kTable1, reference[k])) / inertia;
+    max_timing_excess =
+        std::max(max_timing_excess, std::abs(w - reference[k]) - 2.0 * kDt * std::abs(slope));
+    if (k >= 60)
+      max_torque_err = std::max(max_torque_err, std::abs(tau_f + frictionTorque(kTable1, w)));
+  }
+  RecordProperty("max_torque_error_Nm", ::testing::PrintToString(max_torque_err));
+  EXPECT_LT(max_timing_excess, 1e-3);  // rad/s
+  EXPECT_LT(max_balance_err, 1e-4);    // N·m
+  EXPECT_LT(max_torque_err, 0.02);     // N·m
+}
+
+TEST(JointRotor, SticksBelowAndStopsWithTheRotorsMomentum) {
+  const double rotor = 0.2;
+  PendulumRig rig(btVector3(0, 0, 1), 1.0, 0.3, 0.01, kTable1, rotor);
+  for (int k = 0; k < 1000; ++k) EXPECT_NEAR(rig.step(4.0), -4.0, 1e-9) << "tick " << k;
+  EXPECT_LT(std::abs(rig.q()), 1e-12);
+  for (int k = 0; k < 500; ++k) rig.step(8.0);
+  ASSERT_GT(rig.qd(), 0.5);
+  // Released, link and rotor coast down under eq. 50 alone: (I + Ia) dw/dt = -tau_f(w), and
+  // stop for good (the rotor's momentum does not push the joint through the stiction).
+  int stop_tick = -1;
+  for (int k = 0; k < 5000; ++k) {
+    rig.step(0.0);
+    if (stop_tick < 0 && rig.qd() == 0.0) stop_tick = k;
+  }
+  ASSERT_GE(stop_tick, 0) << "the joint never came to rest";
+  const double q_stop = rig.q();
+  for (int k = 0; k < 2000; ++k) EXPECT_NEAR(rig.step(1.0), -1.0, 1e-9);
+  EXPECT_NEAR(rig.q(), q_stop, 1e-12);
 }
 
 }  // namespace

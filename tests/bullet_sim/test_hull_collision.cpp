@@ -14,6 +14,7 @@
 #include "mcid/bullet_sim/plant.hpp"
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
 namespace mcid::test {
@@ -109,7 +110,7 @@ Rest settle(const RobotConfig& robot,
             const WorldGeometry& world,
             double support_height,
             double stiffness = 0.0) {
-  const Model model = buildModelFromUrdf(robot.urdf_path);
+  const Model model = buildRobotModel(robot);
   PlantConfig config;
   config.friction_enabled = false;
   if (stiffness > 0) config.surface_compliance.push_back({"bottom", {stiffness, 2e3}});
@@ -177,7 +178,7 @@ TEST_F(HullCollision, ReadyHullFileGivesTheSameContact) {
 
 TEST_F(HullCollision, UnreadableMeshNamesTheLinkAndTheFile) {
   const RobotConfig robot = blockRobot(blockUrdf("missing.dae"));
-  const Model model = buildModelFromUrdf(robot.urdf_path);
+  const Model model = buildRobotModel(robot);
   try {
     Plant plant(model, robot, PlantConfig{}, floorOnly());
     FAIL() << "expected a ModelError";
@@ -190,7 +191,7 @@ TEST_F(HullCollision, UnreadableMeshNamesTheLinkAndTheFile) {
   write(testRoot() / "meshes" / "broken.dae", "<COLLADA><library_geometries>");
   const RobotConfig broken = blockRobot(blockUrdf("broken.dae"));
   try {
-    Plant plant(buildModelFromUrdf(broken.urdf_path), broken, PlantConfig{}, floorOnly());
+    Plant plant(buildRobotModel(broken), broken, PlantConfig{}, floorOnly());
     FAIL() << "expected a ModelError";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find((testRoot() / "meshes" / "broken.dae").string() +

@@ -20,6 +20,7 @@
 #include "mcid/config/paths.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/model/model.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 
 namespace mcid::test {
@@ -32,7 +33,7 @@ double worstSpeedRatio(const RunLog& log, const std::string& robot_file) {
   const RobotConfig robot = config::loadRobotConfig(
       robot_file.empty() ? config::defaultRobotConfigPath()
                          : config::dataRoot() + "/config/robots/" + robot_file);
-  const Model model = buildModelFromUrdf(robot.urdf_path);
+  const Model model = buildRobotModel(robot);
   double worst = 0.0;
   for (int j = 0; j < model.jointCount(); ++j) {
     const double limit = model.velocityLimits()[j];

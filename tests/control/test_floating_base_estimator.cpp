@@ -17,6 +17,7 @@
 #include "mcid/control/tilt_observer.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 #include "mcid/testing/rigid_contact_plant.hpp"
@@ -52,7 +53,7 @@ class EstimatorOnRigidPlant : public ::testing::Test {
   EstimatorOnRigidPlant()
       : robot_(
             config::loadRobotConfig(std::string(MCID_SOURCE_ROOT) + "/config/robots/jvrc1.yaml")),
-        model_(buildModelFromUrdf(robot_.urdf_path)) {}
+        model_(buildRobotModel(robot_)) {}
 
   /// Runs `seconds` with the pelvis pushed by `force(t)` (world frame, N).
   EstimationErrors run(YawSource yaw_source, double seconds, double settle) {

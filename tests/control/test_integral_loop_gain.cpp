@@ -20,6 +20,7 @@
 #include "mcid/model/dynamics.hpp"
 #include "mcid/model/jacobians.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 #include "mcid/testing/tick_benchmark.hpp"
@@ -88,7 +89,7 @@ struct RobotAtStance {
   explicit RobotAtStance(const std::string& name, const std::string& preset)
       : robot(config::loadRobotConfig(std::string(MCID_SOURCE_ROOT) + "/config/robots/" + name +
                                       ".yaml")),
-        model(buildModelFromUrdf(robot.urdf_path)),
+        model(buildRobotModel(robot)),
         params(config::loadControllerParams(config::controllerPresetPath(preset))) {
     // The bench's 2-contact row: the default standing posture, both soles held.
     Data d(model);

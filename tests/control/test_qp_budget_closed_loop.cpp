@@ -21,6 +21,7 @@
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/config/scenario_loader.hpp"
 #include "mcid/control/whole_body_controller.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/optimization/active_set_solver.hpp"
 #include "mcid/optimization/fallback_solver.hpp"
@@ -109,7 +110,7 @@ double metric(const RunSummary& s, const std::string& name) {
 /// TALOS standing in Bullet under the stand scenario's controller, with the QP chain `make`.
 struct BulletStand {
   Scenario scenario = config::loadScenario(sourceRoot() + "/config/scenarios/stand.yaml");
-  Model model = buildModelFromUrdf(scenario.robot.urdf_path);
+  Model model = buildRobotModel(scenario.robot);
   Model plant_model = plantModelFor(scenario, model);  // the robot with its model error
   std::unique_ptr<Plant> plant;
   std::unique_ptr<WholeBodyController> wbc;

@@ -21,6 +21,7 @@
 #include "mcid/config/controller_params_loader.hpp"
 #include "mcid/config/plan_loader.hpp"
 #include "mcid/config/scenario_loader.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/testing/tick_benchmark.hpp"
 
 namespace mcid::test {
@@ -49,7 +50,7 @@ class CountingController final : public Controller {
 
 TEST(TickNoAlloc, TheWholeWalkInBulletWithTheLogBuffer) {
   const Scenario s = config::loadScenario(sourceRoot() + "/config/scenarios/flat_walk.yaml");
-  const Model model = buildModelFromUrdf(s.robot.urdf_path);
+  const Model model = buildRobotModel(s.robot);
   const PlantOptions options = plantOptionsFor(s);    // as mcid run builds it
   const Model plant_model = plantModelFor(s, model);  // the robot with its model error
   Plant plant(plant_model, s.robot, s.plant, buildWorld(s.world, s.seed), options);

@@ -56,6 +56,7 @@ MujocoOracle::MujocoOracle(const std::string& urdf_path, const Model& model) : m
     if (id < 0) throw std::runtime_error("MuJoCo has no joint " + model.joint(j).name);
     qpos_adr_.push_back(m_->jnt_qposadr[id]);
     dof_adr_.push_back(m_->jnt_dofadr[id]);
+    m_->dof_armature[m_->jnt_dofadr[id]] = model.joint(j).armature;
   }
   S_ = Eigen::MatrixXd::Zero(model.nv(), model.nv());
 }
@@ -147,6 +148,45 @@ Eigen::MatrixXd MujocoOracle::comJacobian() {
   RowMatrix jp(3, m_->nv);
   mj_jacSubtreeCom(m_, d_, jp.data(), root_body_);
   return Eigen::MatrixXd(jp) * S_;
+}
+
+Eigen::VectorXd MujocoOracle::inverseDynamics(const Eigen::VectorXd& alpha_dot) {
+  const Eigen::VectorXd nu_dot = S_ * alpha_dot;
+  for (int k = 0; k < m_->nv; ++k) d_->qacc[k] = nu_dot[k];
+  mj_inverse(m_, d_);
+  return S_.transpose() * Eigen::Map<const Eigen::VectorXd>(d_->qfrc_inverse, m_->nv);
+}
+
+Eigen::VectorXd MujocoOracle::forwardDynamics(const Eigen::VectorXd& tau) {
+  // S is orthogonal: the force whose power on ν equals τᵀ α is S τ.
+  const Eigen::VectorXd f = S_ * tau;
+  for (int k = 0; k < m_->nv; ++k) d_->qfrc_applied[k] = f[k];
+  mj_forward(m_, d_);
+  const Eigen::VectorXd a = S_.transpose() * Eigen::Map<const Eigen::VectorXd>(d_->qacc, m_->nv);
+  for (int k = 0; k < m_->nv; ++k) d_->qfrc_applied[k] = 0.0;
+  return a;
+}
+
+void MujocoOracle::integrate(const Eigen::VectorXd& tau, double dt, int steps) {
+  if (model_.hasFloatingBase()) throw std::runtime_error("integrate: fixed-base models only");
+  m_->opt.timestep = dt;
+  m_->opt.integrator = mjINT_RK4;
+  const Eigen::VectorXd f = S_ * tau;
+  for (int k = 0; k < m_->nv; ++k) d_->qfrc_applied[k] = f[k];
+  for (int i = 0; i < steps; ++i) mj_step(m_, d_);
+  for (int k = 0; k < m_->nv; ++k) d_->qfrc_applied[k] = 0.0;
+}
+
+Eigen::VectorXd MujocoOracle::jointPositions() const {
+  Eigen::VectorXd q(model_.jointCount());
+  for (JointIndex j = 0; j < model_.jointCount(); ++j) q[j] = d_->qpos[qpos_adr_[j]];
+  return q;
+}
+
+Eigen::VectorXd MujocoOracle::jointVelocities() const {
+  Eigen::VectorXd v(model_.jointCount());
+  for (JointIndex j = 0; j < model_.jointCount(); ++j) v[j] = d_->qvel[dof_adr_[j]];
+  return v;
 }
 
 }  // namespace mcid::test

@@ -3,7 +3,8 @@
 // <mujoco> compiler element and, for a floating base, a floating joint from a `world` link),
 // disables constraints, passive forces and contacts, and converts MuJoCo's velocity convention
 // to mcid's: ν = S α with S = blkdiag(I, R_Bᵀ, joint permutation), since MuJoCo's free joint
-// takes ω in the base frame. Joints are matched by name.
+// takes ω in the base frame. Joints are matched by name; each joint's armature (Joint::armature)
+// becomes MuJoCo's own `dof_armature`, which adds it to M's diagonal.
 
 #include <string>
 #include <vector>
@@ -34,6 +35,15 @@ class MujocoOracle {
   Eigen::MatrixXd linkJacobian(const std::string& link) const;
   Eigen::Vector3d com() const;
   Eigen::MatrixXd comJacobian();
+  /// MuJoCo's inverse dynamics at the state set: Sᵀ qfrc_inverse for ν̇ = S α̇ (mj_inverse).
+  Eigen::VectorXd inverseDynamics(const Eigen::VectorXd& alpha_dot);
+  /// MuJoCo's forward dynamics at the state set: α̇ for generalised forces τ (mcid convention).
+  Eigen::VectorXd forwardDynamics(const Eigen::VectorXd& tau);
+  /// Fixed-base models: `steps` RK4 steps of `dt` under joint torques τ from the state set; the
+  /// state then is (jointPositions(), jointVelocities()).
+  void integrate(const Eigen::VectorXd& tau, double dt, int steps);
+  Eigen::VectorXd jointPositions() const;
+  Eigen::VectorXd jointVelocities() const;
 
  private:
   int body(const std::string& link) const;

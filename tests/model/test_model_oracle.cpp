@@ -1,9 +1,11 @@
 // mcid's rigid-body algorithms against MuJoCo 2.2.2 on TALOS, JVRC-1 and the synthetic URDFs:
-// M, h, g, every frame pose and Jacobian, total mass, CoM and J_G over 20 seeded random states,
-// to 1e-8 relative (max |a − b| / max(1, max |b|)).
+// M, h, g, inverse and forward dynamics, every frame pose and Jacobian, total mass, CoM and J_G
+// over 20 seeded random states, to 1e-8 relative (max |a − b| / max(1, max |b|)); the `armature`
+// cases give every joint a seeded reflected rotor inertia (MuJoCo's dof_armature).
 #include "eigen_compare.hpp"
 #include "model_test_utils.hpp"
 #include "mujoco_oracle.hpp"
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include "mcid/model/centroidal.hpp"
@@ -24,20 +26,30 @@ struct OracleCase {
   std::string robot;
   bool floating_base;
   Eigen::Vector3d gravity;
+  bool armature = false;  ///< every joint a seeded armature in [0.05, 0.2] (JVRC-1's range)
 };
+
+Model oracleModel(const OracleCase& c) {
+  const Model model = buildModelFromUrdf(robotPath(c.robot), {c.floating_base, c.gravity});
+  if (!c.armature) return model;
+  SeededRng rng(5);
+  Eigen::VectorXd armature(model.jointCount());
+  for (int j = 0; j < armature.size(); ++j) armature[j] = rng.uniform(0.05, 0.2);
+  return model.withArmature(armature);
+}
 
 std::string caseName(const ::testing::TestParamInfo<OracleCase>& info) {
   std::string name = info.param.robot.substr(0, info.param.robot.find('.'));
   if (!info.param.floating_base) name += "_fixed_base";
   if (info.param.gravity != Eigen::Vector3d(0, 0, -9.81)) name += "_tilted_gravity";
+  if (info.param.armature) name += "_armature";
   return name;
 }
 
 class Oracle : public ::testing::TestWithParam<OracleCase> {
  protected:
   Oracle()
-      : model_(buildModelFromUrdf(robotPath(GetParam().robot),
-                                  {GetParam().floating_base, GetParam().gravity})),
+      : model_(oracleModel(GetParam())),
         data_(model_),
         oracle_(robotPath(GetParam().robot), model_) {}
   std::string label(const std::string& what) const {
@@ -67,6 +79,29 @@ TEST_P(Oracle, MassMatrixBiasAndGravity) {
     EXPECT_LE(eM.relative(data_.M, M), kTol) << "state " << k;
     EXPECT_LE(eh.relative(data_.h, h), kTol) << "state " << k;
     EXPECT_LE(eg.relative(data_.g, g), kTol) << "state " << k;
+  }
+}
+
+TEST_P(Oracle, InverseAndForwardDynamics) {
+  // τ = M α̇ + h (eq. 2 without contacts) against mj_inverse, to 1e-8; α̇ = M⁻¹ (τ − h) against
+  // mj_forward's qacc under τ, to 1e-6: α̇ carries M's condition number (~1e8 with TALOS's light
+  // wrists; measured 9e-8). With an armature both sides include Ia α̇ on the joints.
+  SeededRng rng(13);
+  MaxError eid(label("inverse dynamics")), efd(label("forward dynamics"));
+  for (int k = 0; k < kStates; ++k) {
+    const State s = randomState(model_, rng);
+    oracle_.setState(s.q, s.v);
+    forwardKinematics(model_, data_, s.q, s.v);
+    computeMassMatrix(model_, data_);
+    computeBias(model_, data_);
+    Eigen::VectorXd a(model_.nv()), tau(model_.nv());
+    for (int i = 0; i < model_.nv(); ++i) a[i] = rng.uniform(-3.0, 3.0);
+    for (int i = 0; i < model_.nv(); ++i) tau[i] = rng.uniform(-50.0, 50.0);
+    const Eigen::VectorXd tau_mcid = data_.M * a + data_.h;
+    const Eigen::VectorXd a_mcid = data_.M.llt().solve(tau - data_.h);
+    const Eigen::VectorXd a_mujoco = oracle_.forwardDynamics(tau);
+    EXPECT_LE(eid.relative(tau_mcid, oracle_.inverseDynamics(a)), kTol) << "state " << k;
+    EXPECT_LE(efd.relative(a_mcid, a_mujoco), 1e-6) << "state " << k;
   }
 }
 
@@ -111,16 +146,19 @@ TEST_P(Oracle, CenterOfMassAndItsJacobian) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots,
-                         Oracle,
-                         ::testing::Values(OracleCase{"talos", true, {0, 0, -9.81}},
-                                           OracleCase{"jvrc1", true, {0, 0, -9.81}},
-                                           OracleCase{"mixed_chain.urdf", true, {0, 0, -9.81}},
-                                           OracleCase{"branching_tree.urdf", true, {0, 0, -9.81}},
-                                           OracleCase{"mixed_chain.urdf", false, {0, 0, -9.81}},
-                                           OracleCase{
-                                               "branching_tree.urdf", true, {1.5, -2.0, -9.0}}),
-                         caseName);
+INSTANTIATE_TEST_SUITE_P(
+    Robots,
+    Oracle,
+    ::testing::Values(OracleCase{"talos", true, {0, 0, -9.81}},
+                      OracleCase{"jvrc1", true, {0, 0, -9.81}},
+                      OracleCase{"mixed_chain.urdf", true, {0, 0, -9.81}},
+                      OracleCase{"branching_tree.urdf", true, {0, 0, -9.81}},
+                      OracleCase{"mixed_chain.urdf", false, {0, 0, -9.81}},
+                      OracleCase{"branching_tree.urdf", true, {1.5, -2.0, -9.0}},
+                      OracleCase{"jvrc1", true, {0, 0, -9.81}, true},
+                      OracleCase{"talos", true, {0, 0, -9.81}, true},
+                      OracleCase{"mixed_chain.urdf", false, {0, 0, -9.81}, true}),
+    caseName);
 
 }  // namespace
 }  // namespace mcid::test

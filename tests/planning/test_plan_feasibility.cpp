@@ -19,6 +19,7 @@
 #include "mcid/model/frames.hpp"
 #include "mcid/model/jacobians.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/spatial.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
@@ -40,8 +41,7 @@ struct Analysis {
 
   // The first `n_phases` phases: the hands' placement and one move of each kind (LF, LH).
   Analysis(const std::string& plan_file, int n_phases, const std::string& robot_file = "")
-      : robot(config::loadRobotConfig(robotPath(robot_file))),
-        model(buildModelFromUrdf(robot.urdf_path)) {
+      : robot(config::loadRobotConfig(robotPath(robot_file))), model(buildRobotModel(robot)) {
     plan = config::loadContactPlan(config::dataRoot() + "/config/plans/" + plan_file);
     plan.phases.resize(static_cast<std::size_t>(n_phases));
     PlanFeasibilitySettings settings;

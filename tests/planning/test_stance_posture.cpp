@@ -9,6 +9,7 @@
 #include "mcid/model/com.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 #include "mcid/planning/stance_posture.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 struct PlatesStance {
   RobotConfig robot = config::loadRobotConfig(config::defaultRobotConfigPath());
-  Model model = buildModelFromUrdf(robot.urdf_path);
+  Model model = buildRobotModel(robot);
   Eigen::VectorXd q0 = defaultStandingConfiguration(model, robot);
   std::vector<PostureTarget> targets;
 

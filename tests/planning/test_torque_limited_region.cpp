@@ -10,6 +10,7 @@
 #include "mcid/model/configuration.hpp"
 #include "mcid/model/jacobians.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/spatial.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/joint_torque_limits.hpp"
@@ -19,7 +20,7 @@ namespace {
 
 struct Talos {
   RobotConfig config = config::loadRobotConfig(config::defaultRobotConfigPath());
-  Model model = buildModelFromUrdf(config.urdf_path);
+  Model model = buildRobotModel(config);
   Data data{model};
   Eigen::VectorXd q = defaultPosture();
 

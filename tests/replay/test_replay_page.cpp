@@ -12,6 +12,7 @@
 #include "mcid/bullet_sim/world_builders.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 #include "mcid/replay/replay_page.hpp"
@@ -59,7 +60,7 @@ nlohmann::json pageData(const std::string& page) {
 struct Rig {
   explicit Rig(const std::string& robot_name, int rows = 2001)
       : robot(config::loadRobotConfig(sourceRoot() + "/config/robots/" + robot_name + ".yaml")),
-        model(buildModelFromUrdf(robot.urdf_path)) {
+        model(buildRobotModel(robot)) {
     const Eigen::VectorXd q0 = defaultStandingConfiguration(model, robot);
     log.names = {"time", "base_x", "base_y", "base_z", "base_qx", "base_qy", "base_qz", "base_qw"};
     for (const auto& j : model.jointNames()) log.names.push_back("q_" + j);

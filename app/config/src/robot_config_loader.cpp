@@ -1,5 +1,6 @@
 #include "mcid/config/robot_config_loader.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "yaml_node.hpp"
@@ -34,13 +35,34 @@ ContactSurfaceConfig readSurface(const YamlNode& n) {
   return s;
 }
 
+double armatureValue(const YamlNode& n) {
+  const double value = n.asDouble();
+  if (!(std::isfinite(value) && value >= 0.0)) n.fail("armature must be finite and >= 0");
+  return value;
+}
+
+/// `armature: {default: Ia, joints: {NAME: Ia, ...}}`. Joint names are checked against the
+/// model by buildRobotModel (the URDF is not parsed here).
+ArmatureConfig readArmature(const YamlNode& n) {
+  n.allowOnly({"default", "joints"});
+  ArmatureConfig a;
+  if (n.has("default")) a.default_armature = armatureValue(n["default"]);
+  if (n.has("joints")) {
+    const YamlNode joints = n["joints"];
+    if (!joints.isMap()) joints.fail("expected a map joint name -> armature (kg·m²)");
+    for (const auto& joint : joints.keys())
+      a.joints.emplace_back(joint, armatureValue(joints[joint]));
+  }
+  return a;
+}
+
 }  // namespace
 
 RobotConfig loadRobotConfig(const std::string& yaml_path) {
   const YamlNode root = YamlNode::loadFile(yaml_path);
   // `plant` and `sensors` belong to the plant loaders (plant_config_loader, sensors_reader).
   root.allowOnly({"name", "urdf", "meshes", "default_base_height", "default_posture", "imu",
-                  "surfaces", "force_sensors", "plant", "sensors"});
+                  "surfaces", "force_sensors", "armature", "plant", "sensors"});
   RobotConfig cfg;
   cfg.name = root["name"].asString();
   cfg.urdf_path = resolveRelativeTo(root["urdf"].asString(), yaml_path);
@@ -74,6 +96,7 @@ RobotConfig loadRobotConfig(const std::string& yaml_path) {
     for (const auto& joint : posture.keys())
       cfg.default_posture.emplace_back(joint, posture[joint].asDouble());
   }
+  if (root.has("armature")) cfg.armature = readArmature(root["armature"]);
   if (root.has("imu")) {
     const YamlNode imu = root["imu"];
     imu.allowOnly({"frame"});

@@ -13,6 +13,7 @@
 #include "mcid/model/data.hpp"
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/hold_plan.hpp"
 #include "mcid/planning/joint_torque_limits.hpp"
@@ -54,7 +55,7 @@ ContactEntry readContact(const YamlNode& c, const RobotConfig& robot) {
 StaticStance loadRobotStance(const YamlNode& root, const std::string& yaml_path) {
   root.allowOnly({"robot", "contacts", "torque_limits", "effort_fraction"});
   const RobotConfig robot = loadRobotConfig(resolveRelativeTo(root["robot"].asString(), yaml_path));
-  const Model model = buildModelFromUrdf(robot.urdf_path);
+  const Model model = buildRobotModel(robot);
   const YamlNode contacts = root["contacts"];
   if (!contacts.isSequence() || contacts.size() == 0)
     contacts.fail("a stance needs at least one contact");

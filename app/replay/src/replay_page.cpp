@@ -21,6 +21,7 @@
 #include "mcid/model/frames.hpp"
 #include "mcid/model/kinematics.hpp"
 #include "mcid/model/mesh.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/replay/run_record.hpp"
 
@@ -289,7 +290,7 @@ void writeReplay(const std::string& run_dir,
   namespace fs = std::filesystem;
   const RunRecord record = readRunRecord(run_dir);
   Scenario scenario = config::loadScenario(record.scenario_file, record.sets);
-  const Model model = buildModelFromUrdf(scenario.robot.urdf_path);
+  const Model model = buildRobotModel(scenario.robot);
   const LogTable log = readLog((fs::path(run_dir) / record.log).string());
   ReplayInput in;
   in.model = &model;

@@ -14,6 +14,7 @@
 #include "mcid/control/joint_hold_controller.hpp"
 #include "mcid/control/whole_body_controller.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
 #include "mcid/planning/hold_plan.hpp"
@@ -135,7 +136,11 @@ ScenarioRun::ScenarioRun(const RunRequest& request)
     s.duration = *d;
   }
   if (request.seed) s.seed = *request.seed;
-  model_ = std::make_unique<const Model>(buildModelFromUrdf(s.robot.urdf_path));
+  try {  // the robot config's armature names joints of its URDF
+    model_ = std::make_unique<const Model>(buildRobotModel(s.robot));
+  } catch (const ModelError& e) {
+    throw ConfigError(s.robot_file + ": " + e.what());
+  }
   const Model& model = *model_;
   for (const auto& push : request.pushes) s.disturbances.push_back(parsePush(push, model));
 

@@ -44,6 +44,11 @@ struct Joint {
   /// Not used by the rigid-body algorithms; kept for plants and friction models.
   double damping = 0.0;
   double friction = 0.0;
+  /// Reflected rotor inertia (armature) of the joint's drive, kg·m² (kg for a prismatic joint):
+  /// a rotor geared rigidly to the joint adds it to M's diagonal entry of the joint (CRBA) and
+  /// nothing else (its gyroscopic terms are neglected, as in MuJoCo's `armature`). Not in URDF:
+  /// set from the robot config's `armature:` (buildRobotModel, robot_model.hpp).
+  double armature = 0.0;
 
   int nq() const { return type == JointType::kFree ? 7 : type == JointType::kFixed ? 0 : 1; }
   int nv() const { return type == JointType::kFree ? 6 : type == JointType::kFixed ? 0 : 1; }

@@ -89,11 +89,18 @@ class Model {
   const Eigen::VectorXd& upperPositionLimits() const { return upper_; }
   const Eigen::VectorXd& velocityLimits() const { return velocity_limit_; }
   const Eigen::VectorXd& effortLimits() const { return effort_limit_; }
+  /// Per actuated joint, in model joint order: Joint::armature (kg·m² or kg).
+  const Eigen::VectorXd& armature() const { return armature_; }
+  /// True if some joint has a non-zero armature.
+  bool hasArmature() const { return has_armature_; }
 
   double totalMass() const { return total_mass_; }
   const Eigen::Vector3d& gravity() const { return gravity_; }
   /// A copy of this model with another gravity vector (world frame, m/s²).
   Model withGravity(const Eigen::Vector3d& gravity) const;
+  /// A copy of this model with these armatures (per actuated joint, model joint order, each
+  /// finite and >= 0); throws ModelError otherwise.
+  Model withArmature(const Eigen::VectorXd& armature) const;
 
   /// The body whose joint moves velocity index k.
   BodyIndex dofBody(int k) const { return dof_body_[k]; }
@@ -109,8 +116,9 @@ class Model {
   std::vector<std::string> joint_names_;
   std::unordered_map<std::string, int> body_index_, joint_index_, frame_index_;
   std::vector<int> dof_body_, dof_parent_;
-  Eigen::VectorXd lower_, upper_, velocity_limit_, effort_limit_;
+  Eigen::VectorXd lower_, upper_, velocity_limit_, effort_limit_, armature_;
   Eigen::Vector3d gravity_;
+  bool has_armature_ = false;
   double total_mass_ = 0.0;
   int nq_ = 0, nv_ = 0;
 };

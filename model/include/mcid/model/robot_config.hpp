@@ -1,7 +1,7 @@
 #pragma once
 // Robot-specific facts that the URDF does not carry, shared by the plant (bullet_sim/) and the
-// controller (control/): contact surfaces, force/torque sensors, IMU, default posture and where
-// the meshes are.
+// controller (control/): contact surfaces, force/torque sensors, IMU, default posture, the drives'
+// reflected rotor inertia and where the meshes are.
 // Plain data; read from config/robots/<robot>.yaml by mcid::config::loadRobotConfig.
 
 #include <string>
@@ -38,6 +38,14 @@ struct ForceSensorConfig {
   std::string surface;  ///< name of the contact surface whose wrench it measures
 };
 
+/// The drives' reflected rotor inertia (Joint::armature): `default_armature` for every joint,
+/// `joints` replacing it for the named ones. A property of the robot: the controller's model and
+/// the plant both carry it (buildRobotModel, robot_model.hpp).
+struct ArmatureConfig {
+  double default_armature = 0.0;                       ///< kg·m² (kg for a prismatic joint)
+  std::vector<std::pair<std::string, double>> joints;  ///< joint name -> armature
+};
+
 struct ImuConfig {
   std::string frame = "base_link";  ///< model frame of the IMU (waist by default)
 };
@@ -52,6 +60,7 @@ struct RobotConfig {
   std::vector<ContactSurfaceConfig> surfaces;
   std::vector<ForceSensorConfig> force_sensors;
   ImuConfig imu;
+  ArmatureConfig armature;
 
   /// The surfaces of kind kFoot, in configuration order: what a stand holds by default.
   std::vector<std::string> footSurfaces() const {
