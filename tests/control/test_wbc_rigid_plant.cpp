@@ -72,10 +72,18 @@ TEST_F(WbcRigidPlant, StandsOnThePlanWithFiniteTorquesWithinLimits) {
 }
 
 // diagnostics.task_shares (task_shares.hpp): the split sums back to the QP's solution, and its
-// reference torque is the torque the controller sends (integral term off: τ = M α̇ + h − D ρ).
-TEST_F(WbcRigidPlant, TaskSharesSumToTheTorqueTheControllerSends) {
+// reference torque is the torque the controller sends (integral term off: τ = M α̇ + h − D ρ),
+// under each qp.contact_consistency. With `hierarchical` the split is of the second level: the
+// contacts' accelerations held from the first level are its constraints, so their share is in
+// "constraints".
+class WbcTaskShares : public WbcRigidPlant,
+                      public ::testing::WithParamInterface<ContactConsistency> {};
+
+TEST_P(WbcTaskShares, SumToTheTorqueTheControllerSends) {
   ControllerParams params = StandingSetup::defaultParams();
   params.torque_law.integral_enabled = false;
+  params.qp.contact_consistency = GetParam();
+  if (GetParam() == ContactConsistency::kBoundedSlack) params.qp.contact_acceleration_bound = 0.05;
   params.task_share_joints = {"arm_left_2_joint", "leg_left_4_joint", "torso_2_joint"};
   auto c = setup_->controller(params);
   ASSERT_NE(c->taskShares(), nullptr);
@@ -91,13 +99,20 @@ TEST_F(WbcRigidPlant, TaskSharesSumToTheTorqueTheControllerSends) {
     for (std::size_t k = 0; k < shares.joints().size(); ++k) {
       const auto row = shares.values().segment(static_cast<Eigen::Index>(k) * width, width);
       const double tau = tau_[setup_->model.jointIndex(shares.joints()[k])];
-      EXPECT_LT(row[width - 1], 1e-6) << "tick " << i;  // |Σ x_t + x_c − x|
-      EXPECT_NEAR(row[width - 2], tau, 1e-6 * (1.0 + std::abs(tau))) << "tick " << i;
-      EXPECT_NEAR(row.head(width - 2).sum(), tau, 1e-4 * (1.0 + std::abs(tau))) << "tick " << i;
+      ASSERT_LT(row[width - 1], 1e-6) << "tick " << i;  // |Σ x_t + x_c − x|
+      ASSERT_NEAR(row[width - 2], tau, 1e-6 * (1.0 + std::abs(tau))) << "tick " << i;
+      ASSERT_NEAR(row.head(width - 2).sum(), tau, 1e-4 * (1.0 + std::abs(tau))) << "tick " << i;
     }
     plant_->step(tau_, 1e-3);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(EachContactConsistency,
+                         WbcTaskShares,
+                         ::testing::Values(ContactConsistency::kTasks,
+                                           ContactConsistency::kBoundedSlack,
+                                           ContactConsistency::kHierarchical),
+                         [](const auto& info) { return std::string(toString(info.param)); });
 
 TEST_F(WbcRigidPlant, TickAllocatesNothing) {
   auto c = setup_->controller();

@@ -9,6 +9,9 @@
 // one for the constraints and h_j. The split is exact up to the KKT solve (long double LU): the
 // residual |Σ x_t + x_c − x| is reported with it. It allocates and costs a dense (n + m)² LU per
 // tick, so it runs only when `diagnostics.task_shares` names joints, never in the default tick.
+// Under qp.contact_consistency: hierarchical it splits the second level, whose held contact
+// accelerations (the first level's optimum) are among its active constraints: their share is in
+// "constraints" (WbcTaskShares.SumToTheTorqueTheControllerSends/hierarchical).
 
 #include <string>
 #include <vector>
