@@ -271,9 +271,12 @@ double finalComErrorOfSuccess(const ScenarioRun& run) {
 // anti-windup the walk falls at both gains, as the paper's became unstable: at λ = 0.2 at 5.4 s,
 // at λ = 2 at 14.8 s, a knee on the floor. With the plan-time centroidal reference (before issue
 // 10.5 made the re-plan the bipedal preset's default) and the preset's feet it fell at 10.6 s at
-// λ = 0.2 and finished at λ = 2 (0.8 cm).
-TEST(CollisionWalksSlow, WithoutTheAntiWindupTheScaffoldWalkFallsAtBothGains) {
-  EXPECT_NEAR(fallTime(runWithoutAntiWindup("scaffold_walk", "0.2")), 5.4, 0.5);   // 5.36 s
+// λ = 0.2 and finished at λ = 2 (0.8 cm). One test per gain, so that the slow set runs the two
+// long falling runs (no QP budget, Ipopt answering as it falls) in parallel.
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheScaffoldWalkFallsAtLambdaPointTwo) {
+  EXPECT_NEAR(fallTime(runWithoutAntiWindup("scaffold_walk", "0.2")), 5.4, 0.5);  // 5.36 s
+}
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheScaffoldWalkFallsAtLambdaTwo) {
   EXPECT_NEAR(fallTime(runWithoutAntiWindup("scaffold_walk", "2.0")), 14.8, 0.5);  // 14.82 s
 }
 
