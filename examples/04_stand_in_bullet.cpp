@@ -15,7 +15,6 @@
 #include "mcid/config/plant_config_loader.hpp"
 #include "mcid/config/robot_config_loader.hpp"
 #include "mcid/control/whole_body_controller.hpp"
-#include "mcid/model/robot_model.hpp"
 #include "mcid/model/urdf_parser.hpp"
 #include "mcid/planning/com_trajectory_optimizer.hpp"
 
@@ -24,7 +23,7 @@ int main() {
   const std::string mcid_data = mcid::config::dataRoot();  // the installed config/ and data/
   const mcid::RobotConfig robot =
       mcid::config::loadRobotConfig(mcid_data + "/config/robots/talos.yaml");
-  const mcid::Model model = mcid::buildRobotModel(robot);
+  const mcid::Model model = mcid::buildModelFromUrdf(robot.urdf_path);
   mcid::ContactPlan plan =
       mcid::config::loadContactPlan(mcid_data + "/config/plans/bipedal_walk.yaml");
   mcid::WholeBodyController controller(
