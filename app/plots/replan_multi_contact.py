@@ -3,15 +3,15 @@
 centroidal reference under the plan clock", "The multi-contact walk"). RUNS holds `mcid run
 config/scenarios/multi_contact_walk_level.yaml` directories named MODE_sSEED (`--seed SEED`), MODE
 one of (K = controller.params.transitions):
-  plan       the paper's reference and the bipedal threshold, the preset before issue 10.5's switch:
-             --set K.centroidal_replan.enabled=false --set K.contact_force_threshold=50
-  replan     the re-plan at 50 N: --set K.contact_force_threshold=50
-  replan_td  the same anchored at touchdown: ... --set controller.params.estimator.anchor=touchdown
-  plan_10n   the plan-time reference at 10 N: --set K.centroidal_replan.enabled=false
-  preset     the shipped multi-contact preset: the re-plan, planned anchors, 10 N.
+  replan      the shipped multi-contact preset: the re-plan, planned anchors, 50 N touchdowns
+  plan        the paper's plan-time reference (the preset before issue 10.5's switch):
+              --set K.centroidal_replan.enabled=false
+  replan_td   the re-plan anchored at touchdown: --set controller.params.estimator.anchor=touchdown
+  replan_10n  the re-plan at 10 N: --set K.contact_force_threshold=10
+  plan_10n    the plan-time reference at 10 N: ... and --set K.centroidal_replan.enabled=false
 Panels: (a) seed 1, the plan's lag behind wall time (t − τ) with the plan clock's holds;
 (b) seed 1, the CoM estimate's error (est − true, x) and the controller's tracking of its
-reference (|c_d − ĉ|, xy); (c) the first falling run of the plan-time reference: the QP's ZMP, the
+reference (|c_d − ĉ|, xy); (c) the earliest fall of the plan-time reference: the QP's ZMP, the
 measured one and the plan's, and the DCM error (y); (d) every seed's final CoM error, falls on top.
 Prints, per run: outcome, final errors, the clock's holds (duration, landing contact, its largest
 F/T normal force during the hold), and the share of the QP's ZMP modification that the
@@ -28,11 +28,10 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_run import plt, read_log, run_log  # noqa: E402
 
-MODES = [("plan", "plan-time reference, 50 N"), ("replan", "re-plan, 50 N"),
+MODES = [("plan", "plan-time reference, 50 N (before)"), ("replan", "re-plan, 50 N (the preset)"),
          ("replan_td", "re-plan, touchdown anchors, 50 N"), ("plan_10n", "plan-time reference, 10 N"),
-         ("preset", "re-plan, 10 N (the preset)")]
+         ("replan_10n", "re-plan, 10 N")]
 CONTACTS = ["left_sole", "right_sole", "left_palm", "right_palm"]
-THRESHOLD = 50.0  # transitions.contact_force_threshold (N)
 
 
 def holds(c):
@@ -113,7 +112,7 @@ def main(argv):
         c = logs[(mode, 1)]
         t = c["time"]
         ax[0, 0].plot(t, t - c["plan_time"], label=label)
-        if mode not in ("plan", "replan_td", "preset"):
+        if mode not in ("plan", "replan", "replan_td"):
             continue
         ax[0, 1].plot(t, 100 * (c["com_est_x"] - c["true_com_x"]), label=label + ": est − true (x)")
         ax[0, 1].plot(t, 100 * np.hypot(c["com_des_x"] - c["com_est_x"], c["com_des_y"] - c["com_est_y"]),

@@ -44,11 +44,11 @@ self_collision: {pairs: [], influence_distance: 0.08, safety_distance: 0.02, dam
 qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_iterations: 1000, time_limit_us: 0, time_limit_fraction: 0.5, secondary_min_us: 1000, ipopt_tolerance: 1.0e-6, contact_consistency: tasks, contact_acceleration_bound: 0, contact_hold_tolerance: 1.0e-6}  # budget of the chain: time_limit_us, or this fraction of the control period (0: none); Ipopt (fallback, its tolerance) starts only with secondary_min_us left; contact_consistency (issue 11.3, docs/control.md): tasks (Table 2's only), bounded_slack (each support contact's acceleration within ±contact_acceleration_bound) or hierarchical (a prioritised solve: the supports' accelerations first, held within ±contact_hold_tolerance)
 # transitions.centroidal_replan (issue 10.5, docs/control.md "The centroidal reference under the plan
 # clock"): off, the plan sampled at plan time; on, a pendulum re-planned every tick for the clock.
-# contact_force_threshold 10 N, not the bipedal 50 N (not in the paper; same section): a palm lands
-# at σ = 0 (Table 3's quadruple support loads it from 0) and rests on its plate at 0-28 N, so at
-# 50 N every palm hold of the plan clock ran to its 0.2 s timeout; 10 N is 37σ of the wrist F/T's
-# noise and 5σ above the ankle F/T's worst bias.
-transitions: {ramp_time: 0.05, contact_force_threshold: 10.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0}}
+# On in this preset too since issue 10.5's diagnosis (docs/control.md, "The multi-contact walk
+# under the plan clock": level walk seeds 1-10, 8 of 10 finish within 3 cm against 5 of 10 with
+# the plan-time reference). At 50 N every palm hold of the plan clock runs to its 0.2 s timeout (a
+# palm lands at σ = 0 and rests at <= 28 N); 10 N detects the palms but is not taken (same section).
+transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0}}
 safety: {decay_time: 0.2, joint_damping: 20.0}
 measurement_check: {position_margin: 0.2, velocity_factor: 3.0, max_force: 1.0e4, max_torque: 2.0e3, max_acceleration: 200.0, max_angular_velocity: 30.0, max_time_step: 0.05}
 torque_limit_fraction: 1.0

@@ -164,8 +164,7 @@ TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
 
 // Eq. 13's contact anchors: the paper's planned positions by default (the code's and the
 // multi-contact preset's), touchdown on request and in the bipedal preset. Both presets re-plan
-// the centroidal reference for the plan clock (issue 10.5; docs/control.md); the multi-contact
-// one detects touchdowns at 10 N, the bipedal one at 50 N.
+// the centroidal reference for the plan clock (issue 10.5; docs/control.md).
 TEST(ControllerParamsLoader, EstimatorAnchor) {
   const ControllerParams bipedal =
       config::loadControllerParams(config::controllerPresetPath("bipedal"));
@@ -175,8 +174,6 @@ TEST(ControllerParamsLoader, EstimatorAnchor) {
       config::loadControllerParams(config::controllerPresetPath("multi_contact"));
   EXPECT_EQ(multi_contact.estimator.anchor, ContactAnchor::kPlanned);
   EXPECT_TRUE(multi_contact.transitions.centroidal_replan.enabled);
-  EXPECT_EQ(multi_contact.transitions.contact_force_threshold, 10.0);  // the palms (issue 10.5)
-  EXPECT_EQ(bipedal.transitions.contact_force_threshold, 50.0);
   EXPECT_EQ(
       config::loadControllerParams(writeTempFile("default.yaml", "preset: x\n")).estimator.anchor,
       ContactAnchor::kPlanned);

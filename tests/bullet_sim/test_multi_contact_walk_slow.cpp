@@ -198,40 +198,17 @@ TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   const WalkFigures f = expectTheWalkSucceeds(run);
   std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
               f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
-  // The README's figures (measured 1.24 cm, 0.016, 0.39, 2.2 mm), near their values.
-  EXPECT_LE(f.final_com_error, 0.015);
+  // The README's figures (measured 1.37 cm, 0.018, 0.42, 3.3 mm), near their values.
+  EXPECT_LE(f.final_com_error, 0.016);
   EXPECT_LE(f.worst_palm_error, 0.022);
   EXPECT_LE(f.worst_speed_ratio, 0.5);
   EXPECT_LE(f.worst_slip, 0.0035);
   if (run.exit_code != 0) return;
   const RunLog log = run.log();
-  // Issue 10.5 (docs/control.md, "The multi-contact walk under the plan clock"): at the preset's
-  // 10 N the clock detects the palms; 2 of the 6 palm landings still run to the 0.2 s timeout
-  // (the palm rests at <= 5 N), against 6 of 6 at 50 N (the test below).
-  EXPECT_LE(palmTimeouts(clockHolds(log), 0.2), 2);
-  // What stays open: of the ZMP modification the DCM feedback asks the QP for, the measured ZMP
-  // shows 0.15 (median; 0.08-0.19 over seeds 1-10 and every reference; the flat bipedal walk in
-  // single support 0.88).
-  const double share = realisedZmpShare(log);
-  std::printf("realised share of the ZMP modification %.3f\n", share);
-  EXPECT_LE(share, 0.25);
-  EXPECT_GE(share, 0.05);
-}
-
-// Issue 10.5's diagnosis of the multi-contact opt-out (docs/control.md, "The multi-contact walk
-// under the plan clock"), on the shipped walk with the bipedal preset's 50 N touchdown threshold
-// (the multi-contact preset's before): a palm lands at σ = 0 and the plan clock's hold freezes
-// its ratio ramp at 0, so the force that would end the hold is never asked for: every palm hold
-// runs to the 0.2 s timeout with the palm's F/T far below 50 N (measured: 6 of 6 palm landings,
-// <= 12 N). The clock does hold, so the re-plan departs from the plan there (their DCMs part by
-// 2.2 cm) while it is the plan within 0.1 mm before the first hold; the walk finishes 1.37 cm off,
-// the controller's estimate on its reference within 0.24 cm and the estimate 1.16 cm off the
-// true CoM (eq. 13 with the plan's yaw: the final figures of these walks are the estimate's).
-TEST(MultiContactWalkSlow, AtFiftyNewtonsEveryPalmHoldRunsToTheTimeout) {
-  const ScenarioRun run = runScenario(
-      kWalk, "multi_contact_50n", "--set controller.params.transitions.contact_force_threshold=50");
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const RunLog log = run.log();
+  // Issue 10.5's diagnosis (docs/control.md, "The multi-contact walk under the plan clock"): a
+  // palm lands at σ = 0 and the plan clock's hold freezes its ratio ramp at 0, so the force that
+  // would end the hold (50 N) is never asked for: every palm hold runs to the 0.2 s timeout with
+  // the palm's F/T far below 50 N (measured: 6 of 6 palm landings, <= 12 N).
   const std::vector<ClockHold> holds = clockHolds(log);
   int palm_holds = 0;
   double first_hold = 1e9;
@@ -244,6 +221,8 @@ TEST(MultiContactWalkSlow, AtFiftyNewtonsEveryPalmHoldRunsToTheTimeout) {
   }
   EXPECT_EQ(palm_holds, 6);
   EXPECT_EQ(palmTimeouts(holds, 0.2), 6);
+  // The clock does hold, so the re-plan departs from the plan there: the re-planned DCM is the
+  // plan's within 0.1 mm until the first hold and parts from it by 2.2 cm after.
   double on_time = 0.0, parted = 0.0;
   for (std::size_t k = 0; k < log.rows(); ++k) {
     const double d = std::hypot(log["dcm_des_x"][k] - log["dcm_plan_x"][k],
@@ -255,6 +234,8 @@ TEST(MultiContactWalkSlow, AtFiftyNewtonsEveryPalmHoldRunsToTheTimeout) {
   }
   EXPECT_LE(on_time, 5e-4);
   EXPECT_GE(parted, 0.015);
+  // The final figure is the estimate's: the controller holds its estimated CoM on the reference
+  // within 0.24 cm, the estimate ends 1.16 cm off the true CoM (eq. 13 with the plan's yaw).
   const auto at_end = [&](const std::string& a, const std::string& b) {
     return std::hypot(log[a + "_x"].back() - log[b + "_x"].back(),
                       log[a + "_y"].back() - log[b + "_y"].back());
@@ -263,18 +244,25 @@ TEST(MultiContactWalkSlow, AtFiftyNewtonsEveryPalmHoldRunsToTheTimeout) {
               on_time, parted, at_end("com_est", "true_com"), at_end("com_des", "com_est"));
   EXPECT_LE(at_end("com_des", "com_est"), 0.005);
   EXPECT_GE(at_end("com_est", "true_com"), 0.008);
+  // What stays open: of the ZMP modification the DCM feedback asks the QP for, the measured ZMP
+  // shows 0.16 (median; 0.06-0.30 over seeds 1-10 and every reference; the flat bipedal walk in
+  // single support 0.88).
+  const double share = realisedZmpShare(log);
+  std::printf("realised share of the ZMP modification %.3f\n", share);
+  EXPECT_LE(share, 0.25);
+  EXPECT_GE(share, 0.05);
 }
 
-// Issue 10.5: the seeds (sensor noise) on which the preset before the switch (the plan-time
-// reference, 50 N) fell, at 14.7 and 13.4 s, finish with the shipped preset (measured 0.78 and
-// 1.53 cm; over seeds 1-10, 10 of 10 finish within 3 cm against 5 of 10, docs/control.md).
+// Issue 10.5: seeds (sensor noise) on which the preset before the switch (the plan-time
+// reference) fell, at 14.7 and 13.4 s, finish with the re-plan (measured 0.82 and 1.94 cm; over
+// seeds 1-10, 8 of 10 finish within 3 cm against 5 of 10, docs/control.md).
 TEST(MultiContactWalkSlow, FinishesOnTheSeedsThePlanTimeReferenceFellOn) {
   for (const int seed : {3, 4}) {
     SCOPED_TRACE(seed);
     const ScenarioRun run = runScenario(kWalk, "multi_contact_seed" + std::to_string(seed),
                                         "--seed " + std::to_string(seed));
     const WalkFigures f = expectTheWalkSucceeds(run);
-    EXPECT_LE(f.final_com_error, 0.02);
+    EXPECT_LE(f.final_com_error, 0.022);
   }
 }
 
