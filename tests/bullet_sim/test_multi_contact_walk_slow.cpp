@@ -268,10 +268,12 @@ TEST(MultiContactWalkSlow, FinishesOnTheSeedsThePlanTimeReferenceFellOn) {
 
 // Issue 11.6, the paper's ablation: the same walk with the original admittance of eq. 42 (no
 // null-space projection). The paper found it fails earlier; on TALOS with the level plates it
-// finishes under the same criteria (measured: final CoM 2.5 cm, palm ratio errors ≤ 0.022) with
-// an ideal plant. With the robot configuration's sensing, latency and model error (seed 1) it
-// falls at 15.2 s (a knee on the ground), as the paper's did, while the null-space walk above
-// finishes under them: the ablation's difference, not yet measured over seeds (open).
+// finishes under the same criteria (measured: final CoM 2.7 cm with the preset's centroidal
+// re-plan, 2.5 cm before it, palm ratio errors ≤ 0.022) with an ideal plant. With the robot
+// configuration's sensing, latency and model error (seed 1) it fell at 15.2 s (a knee on the
+// ground) with the plan-time reference, as the paper's did; with the re-plan (issue 10.5) it
+// finishes 0.6 cm off (`mcid reproduce`'s 5.3.2 b row): the ablation's difference, not yet
+// measured over seeds (open).
 TEST(MultiContactWalkSlow, FinishesWithTheOriginalAdmittanceToo) {
   const ScenarioRun run =
       runScenario(kWalk, "multi_contact_eq42",
