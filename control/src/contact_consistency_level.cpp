@@ -80,7 +80,8 @@ ContactConsistencyLevel::~ContactConsistencyLevel() = default;
 
 void ContactConsistencyLevel::write(QpProblem& second,
                                     const ContactLevelSource& source,
-                                    const ContactSet& contacts) {
+                                    const ContactSet& contacts,
+                                    double hold_min_force) {
   MCID_THROW_UNLESS(contacts.size() == held_mask_.size(), InputError,
                     "contact consistency level: sized for ", held_mask_.size(), " contacts, got ",
                     contacts.size());
@@ -97,10 +98,9 @@ void ContactConsistencyLevel::write(QpProblem& second,
   problem_.lowerBounds() = second.lowerBounds();
   problem_.upperBounds() = second.upperBounds();
   for (int c = 0; c < contacts.size(); ++c) {
-    const ContactState& s = contacts.state(c);
     // Only a contact that fully bears load is held: a ramping contact may still land or lift.
-    held_mask_[c] = s.enabled && s.activation >= 1.0 ? 1 : 0;
-    J_.middleRows<6>(6 * c) = s.J;
+    held_mask_[c] = contacts.bearsLoad(c, hold_min_force) ? 1 : 0;
+    J_.middleRows<6>(6 * c) = contacts.state(c).J;
   }
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     const TaskBlock& block = tasks_[i].task->block();

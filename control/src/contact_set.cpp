@@ -88,6 +88,7 @@ void ContactSet::updateMeasuredWrenches(const Model& model,
     if (d.force_sensor < 0) {
       s.wrench_measured.setZero();
       s.force_sensor_in_contact = false;
+      s.measured_normal_force = 0.0;
       continue;
     }
     const WrenchMeasurement& w = m.wrenches[static_cast<std::size_t>(d.force_sensor)];
@@ -96,6 +97,7 @@ void ContactSet::updateMeasuredWrenches(const Model& model,
     at_sensor << X.rotation * w.force, X.rotation * w.torque;
     s.wrench_measured = shiftWrench(at_sensor, X.translation, s.anchor);
     const double normal = s.surface_pose.rotation.col(2).dot(s.wrench_measured.head<3>());
+    s.measured_normal_force = normal;
     s.force_sensor_in_contact = normal > threshold;
   }
 }

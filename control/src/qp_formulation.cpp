@@ -81,6 +81,9 @@ QpFormulation::QpFormulation(const Model& model,
       ") must be > 0 with contact_consistency ",
       "bounded_slack and 0 otherwise (contact_consistency is ",
       toString(params.contact_consistency), ")");
+  MCID_THROW_UNLESS(params.contact_hold_min_force >= 0.0, InputError,
+                    "QP formulation: contact_hold_min_force must be >= 0, got ",
+                    params.contact_hold_min_force);
   MCID_THROW_UNLESS(params.contact_hold_tolerance > 0.0, InputError,
                     "QP formulation: contact_hold_tolerance must be > 0, got ",
                     params.contact_hold_tolerance);
@@ -162,7 +165,7 @@ void QpFormulation::writeContactConsistency(const ContactSet& contacts) {
     const ContactState& s = contacts.state(c);
     A.middleRows<6>(6 * c) = s.J;
     // Only a contact that fully bears load is held: a ramping contact may still land or lift.
-    if (s.enabled && s.activation >= 1.0 && first_level_ == nullptr) {
+    if (contacts.bearsLoad(c, params_.contact_hold_min_force) && first_level_ == nullptr) {
       lo.segment<6>(6 * c) = -s.Jdot_v.array() - bound;
       hi.segment<6>(6 * c) = -s.Jdot_v.array() + bound;
     } else {
@@ -172,7 +175,8 @@ void QpFormulation::writeContactConsistency(const ContactSet& contacts) {
     }
   }
   if (first_level_ != nullptr)
-    first_level_->write(problem_, ContactLevelSource{eq_id_, torque_id_, collision_id_}, contacts);
+    first_level_->write(problem_, ContactLevelSource{eq_id_, torque_id_, collision_id_}, contacts,
+                        params_.contact_hold_min_force);
 }
 
 Eigen::Ref<Eigen::MatrixXd> QpFormulation::selfCollisionMatrix() {

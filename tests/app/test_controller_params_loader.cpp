@@ -98,6 +98,10 @@ TEST(ControllerParamsLoader, ContactConsistencyIsSelectableInTheMultiContactPres
   EXPECT_NE(errorOf("qp: {contact_hold_tolerance: 0}")
                 .find("qp.contact_hold_tolerance: contact_hold_tolerance must be > 0"),
             std::string::npos);
+  EXPECT_EQ(h.qp.contact_hold_min_force, 0.0);
+  EXPECT_NE(errorOf("qp: {contact_hold_min_force: -1}")
+                .find("qp.contact_hold_min_force: contact_hold_min_force must be >= 0 (N)"),
+            std::string::npos);
 }
 
 // A support contact's pose target (issue 11.3): the plan's placement by default, the pose at

@@ -99,7 +99,7 @@ DenseQp withNarrowRowsAsEqualities(const DenseQp& qp, double width) {
 class ContactPriorityTest : public TwoSolesFixture {
  protected:
   // The target outweighs the contacts (1e6 against their 1e4), as Table 2's CoM task does.
-  ContactPriorityTest() : TwoSolesFixture(31, 1e6) {
+  explicit ContactPriorityTest(bool sensed = false) : TwoSolesFixture(31, 1e6, sensed) {
     for (int c = 0; c < contacts_.size(); ++c) {
       rest_.push_back(std::make_unique<ContactAtRest>(c, model_.nv()));
       rest_.back()->update(context());
@@ -113,6 +113,8 @@ class ContactPriorityTest : public TwoSolesFixture {
     QpFormulationParams params;
     params.solver = "active-set";
     params.contact_consistency = mode;
+    if (mode == ContactConsistency::kBoundedSlack) params.contact_acceleration_bound = kBound;
+    params.contact_hold_min_force = kHoldMinForce;
     // The weighted QP has the contacts' tasks at Table 2's 1e4 against the target's 1e6; the
     // prioritised one solves them first.
     std::vector<const Task*> tasks{task_.get()};
@@ -176,6 +178,8 @@ class ContactPriorityTest : public TwoSolesFixture {
     return a;
   }
 
+  static constexpr double kBound = 0.05;         // bounded slack's B, m/s² and rad/s²
+  static constexpr double kHoldMinForce = 10.0;  // qp.contact_hold_min_force, N
   std::vector<std::unique_ptr<ContactAtRest>> rest_;
 };
 
@@ -216,6 +220,37 @@ TEST_F(ContactPriorityTest, WhereATorqueLimitForbidsRestLevelOneGivesTheLeastCon
   EXPECT_GT(a_w, a.norm());
   std::printf("soles' acceleration under the limits: prioritised %.4g, weighted %.4g\n", a.norm(),
               a_w);
+}
+
+// Only a contact that bears load is held (ContactSet::bearsLoad): a sole the plan clock ramped in
+// (activation 1) while its F/T sensor reads less than qp.contact_hold_min_force (here 10 N),
+// i.e. still in the air after the touchdown hold timed out, gets no rows, under bounded slack or
+// the prioritised solve, so that it can still land; the loaded sole keeps its rows.
+class SensedSolesTest : public ContactPriorityTest {
+ protected:
+  SensedSolesTest() : ContactPriorityTest(true) {}
+};
+
+TEST_F(SensedSolesTest, ARampedInContactWhoseSensorReadsNoLoadIsNotHeld) {
+  const Eigen::VectorXd wide = Eigen::VectorXd::Constant(nj_, 1e4);
+  const Eigen::VectorXd free_a = contactAcceleration(
+      contacts_, solve(ContactConsistency::kTasks, -wide, wide)->acceleration());
+  ASSERT_GT(free_a.head<6>().cwiseAbs().maxCoeff(), 10 * kBound);  // the target moves the soles
+  for (ContactConsistency mode :
+       {ContactConsistency::kBoundedSlack, ContactConsistency::kHierarchical}) {
+    const double min_force = kHoldMinForce;
+    EXPECT_TRUE(contacts_.bearsLoad(0, min_force) && contacts_.bearsLoad(1, min_force));
+    const Eigen::VectorXd loaded =
+        contactAcceleration(contacts_, solve(mode, -wide, wide)->acceleration());
+    EXPECT_LT(loaded.cwiseAbs().maxCoeff(), kBound + 1e-6) << toString(mode);
+    contacts_.state(0).measured_normal_force = 0.5 * min_force;  // the left sole in the air
+    EXPECT_FALSE(contacts_.bearsLoad(0, min_force));
+    const Eigen::VectorXd airborne =
+        contactAcceleration(contacts_, solve(mode, -wide, wide)->acceleration());
+    EXPECT_GT(airborne.head<6>().cwiseAbs().maxCoeff(), 10 * kBound) << toString(mode);
+    EXPECT_LT(airborne.tail<6>().cwiseAbs().maxCoeff(), kBound + 1e-6) << toString(mode);
+    contacts_.state(0).measured_normal_force = 300.0;
+  }
 }
 
 }  // namespace

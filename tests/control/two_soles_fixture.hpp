@@ -47,13 +47,16 @@ inline std::vector<Eigen::Vector2d> solePolygon() {
 class TwoSolesFixture : public ::testing::Test {
  protected:
   /// The configuration, velocity and target drawn from `seed`; the target task at `weight`.
-  TwoSolesFixture(unsigned seed, double target_weight)
+  /// `sensed`: each sole measured by an F/T sensor in its own frame (wrenches 0 and 1), which
+  /// then reports it loaded (300 N along its normal) until a test says otherwise.
+  TwoSolesFixture(unsigned seed, double target_weight, bool sensed = false)
       : model_(buildModelFromUrdf(std::string(MCID_SOURCE_ROOT) +
                                   "/data/robots/talos/talos_wbc.urdf")),
-        contacts_(
-            model_,
-            {{"left_sole", model_.frameIndex("left_sole_link"), solePolygon(), 0.7, -1, 0},
-             {"right_sole", model_.frameIndex("right_sole_link"), solePolygon(), 0.7, -1, 0}}),
+        contacts_(model_,
+                  {{"left_sole", model_.frameIndex("left_sole_link"), solePolygon(), 0.7,
+                    sensed ? 0 : -1, model_.frameIndex("left_sole_link")},
+                   {"right_sole", model_.frameIndex("right_sole_link"), solePolygon(), 0.7,
+                    sensed ? 1 : -1, model_.frameIndex("right_sole_link")}}),
         nj_(model_.jointCount()) {
     contacts_.setFrameSlots(0);
     data_ = std::make_unique<Data>(model_, contacts_.trackedFrames());
@@ -65,6 +68,8 @@ class TwoSolesFixture : public ::testing::Test {
     for (int c = 0; c < contacts_.size(); ++c) {
       contacts_.state(c).enabled = true;
       contacts_.state(c).activation = 1.0;
+      contacts_.state(c).force_sensor_in_contact = sensed;
+      contacts_.state(c).measured_normal_force = sensed ? 300.0 : 0.0;
     }
     contacts_.updateKinematics(model_, *data_);
     task_ = std::make_unique<AccelerationTarget>(

@@ -269,7 +269,8 @@ ControllerParams readControllerParams(const YamlNode& root) {
     const YamlNode q = root["qp"];
     q.allowOnly({"solver", "regularization", "release_regularization", "max_iterations",
                  "time_limit_us", "time_limit_fraction", "secondary_min_us", "ipopt_tolerance",
-                 "contact_consistency", "contact_acceleration_bound", "contact_hold_tolerance"});
+                 "contact_consistency", "contact_acceleration_bound", "contact_hold_tolerance",
+                 "contact_hold_min_force"});
     p.qp.solver = q.getString("solver", p.qp.solver);
     if (p.qp.solver != "auto" && p.qp.solver != "active-set" && p.qp.solver != "ipopt")
       q["solver"].fail("expected auto, active-set or ipopt, got '" + p.qp.solver + "'");
@@ -291,6 +292,10 @@ ControllerParams readControllerParams(const YamlNode& root) {
         q.getDouble("contact_hold_tolerance", p.qp.contact_hold_tolerance);
     if (!(p.qp.contact_hold_tolerance > 0.0))
       q["contact_hold_tolerance"].fail("contact_hold_tolerance must be > 0");
+    p.qp.contact_hold_min_force =
+        q.getDouble("contact_hold_min_force", p.qp.contact_hold_min_force);
+    if (!(p.qp.contact_hold_min_force >= 0.0))
+      q["contact_hold_min_force"].fail("contact_hold_min_force must be >= 0 (N)");
     p.qp.settings.max_iterations = q.getInt("max_iterations", p.qp.settings.max_iterations);
     p.qp.settings.time_limit_us = q.getDouble("time_limit_us", p.qp.settings.time_limit_us);
     if (p.qp.settings.time_limit_us < 0.0)

@@ -58,8 +58,12 @@ class ContactConsistencyLevel {
   ~ContactConsistencyLevel();
 
   /// Copies the second level's constraint rows and bounds and the contacts' tasks (their last
-  /// update): those of contacts that fully bear load (activation 1) count, the others not.
-  void write(QpProblem& second_level, const ContactLevelSource& source, const ContactSet& contacts);
+  /// update): those of contacts that bear load (ContactSet::bearsLoad at `hold_min_force`)
+  /// count, the others not.
+  void write(QpProblem& second_level,
+             const ContactLevelSource& source,
+             const ContactSet& contacts,
+             double hold_min_force);
   /// Solves (warm-started after a solved solve), within `time_limit_us` (0: none). True when
   /// solved; heldAcceleration() is then J α̇ of the optimum, 6 rows per contact.
   bool solve(double time_limit_us);

@@ -42,6 +42,8 @@ struct ContactState {
   Vector6d wrench_measured = Vector6d::Zero();   ///< from the F/T sensor, at the anchor
   Vector6d wrench_reference = Vector6d::Zero();  ///< W_l ρ_l of the last QP solution
   bool force_sensor_in_contact = false;          ///< measured normal force above threshold
+  double measured_normal_force =
+      0.0;  ///< N along the surface normal, from the F/T sensor (0: none)
 };
 
 class ContactSet {
@@ -60,6 +62,17 @@ class ContactSet {
 
   ContactState& state(int c) { return states_[c]; }
   const ContactState& state(int c) const { return states_[c]; }
+  /// Whether contact c is a held support this tick (issue 11.3's bounded slack and prioritised
+  /// solve): enabled, fully ramped in, and, when an F/T sensor measures it and
+  /// `min_normal_force` > 0, pressed with more than `min_normal_force` (N). With a positive
+  /// threshold a contact the plan clock ramped in after its touchdown hold timed out, with the
+  /// link still in the air, is not held: its rows would keep it from ever landing.
+  bool bearsLoad(int c, double min_normal_force) const {
+    const ContactState& s = states_[c];
+    return s.enabled && s.activation >= 1.0 &&
+           (min_normal_force <= 0.0 || descriptions_[c].force_sensor < 0 ||
+            s.measured_normal_force > min_normal_force);
+  }
 
   /// Frames whose pose, J and J̇α Data must track for updateKinematics (the surface frames).
   std::vector<FrameIndex> trackedFrames() const;

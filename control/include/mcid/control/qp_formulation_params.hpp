@@ -40,6 +40,13 @@ struct QpFormulationParams {
   /// (m/s², rad/s²); a two-sided row of this half-width, so that the first level's own solution
   /// stays feasible within the solvers' tolerances.
   double contact_hold_tolerance = 1e-6;
+  /// kBoundedSlack and kHierarchical: when > 0, a contact whose F/T sensor measures it is held
+  /// only while the sensor's normal force exceeds this (N), so that a contact ramped in after its
+  /// touchdown hold timed out, still in the air, stays free to land. 0 (default): every fully
+  /// ramped-in contact is held. Not the default yet: on the shipped 45° quadruple stance the palms'
+  /// normal force dips below 10 N, and the held set then changes tick to tick (docs/control.md,
+  /// "Issue 11.3").
+  double contact_hold_min_force = 0.0;
   std::string solver = "auto";  ///< "active-set", "ipopt" or "auto" (active-set, Ipopt fallback)
   QpSettings settings;
   /// When set, builds the solver chain instead of makeQpSolver(solver): a robot integration's own
