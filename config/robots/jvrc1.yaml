@@ -31,6 +31,50 @@ default_posture:
   R_SHOULDER_R: -0.17
   R_ELBOW_P: -0.52
 
+# The drives' reflected rotor inertia (kg·m²), in the controller's model (M + diag(Ia)) and in the
+# plant (docs/your_robot.md). Source: AIST's MuJoCo model of JVRC-1, github.com/isri-aist/
+# jvrc_mj_description, xml/jvrc1.xml (BSD-2-Clause), each joint's `armature`; both sides equal.
+# The fingers' (0.004-0.032) do not apply: mcid's JVRC-1 has its fingers fixed.
+# OFF (enabled: false) until every JVRC-1 scenario is re-measured with it (open, issue 16;
+# docs/your_robot.md, "Rotor inertia"): with it the entrance walk falls at 12.3-12.8 s (seeds 1-4)
+# and the plant needs plant.solver_iterations 50. Diagnosis runs: --set armature.enabled=true.
+armature:
+  enabled: false
+  default: 0.0
+  joints:
+    L_HIP_P: 0.1925
+    L_HIP_R: 0.1813
+    L_HIP_Y: 0.1237
+    L_KNEE: 0.1305
+    L_ANKLE_R: 0.0653
+    L_ANKLE_P: 0.1337
+    R_HIP_P: 0.1925
+    R_HIP_R: 0.1813
+    R_HIP_Y: 0.1237
+    R_KNEE: 0.1305
+    R_ANKLE_R: 0.0653
+    R_ANKLE_P: 0.1337
+    WAIST_Y: 0.1221
+    WAIST_P: 0.1813
+    WAIST_R: 0.1054
+    NECK_Y: 0.0567
+    NECK_R: 0.0596
+    NECK_P: 0.0596
+    L_SHOULDER_P: 0.1210
+    L_SHOULDER_R: 0.1210
+    L_SHOULDER_Y: 0.1231
+    L_ELBOW_P: 0.1054
+    L_ELBOW_Y: 0.1240
+    L_WRIST_R: 0.0876
+    L_WRIST_Y: 0.1240
+    R_SHOULDER_P: 0.1210
+    R_SHOULDER_R: 0.1210
+    R_SHOULDER_Y: 0.1231
+    R_ELBOW_P: 0.1054
+    R_ELBOW_Y: 0.1240
+    R_WRIST_R: 0.0876
+    R_WRIST_Y: 0.1240
+
 # Waist IMU, as on HRP-5P: the URDF's accelerometer and gyrometer frames are on the pelvis.
 imu:
   frame: gsensor

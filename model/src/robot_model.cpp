@@ -6,6 +6,7 @@ Eigen::VectorXd armatureFor(const Model& model, const ArmatureConfig& config) {
   Eigen::VectorXd armature = Eigen::VectorXd::Constant(model.jointCount(), config.default_armature);
   for (const auto& [joint, value] : config.joints)
     armature[model.jointIndex(joint, "armature.joints")] = value;  // throws naming the joint
+  if (!config.enabled) armature.setZero();
   return armature;
 }
 

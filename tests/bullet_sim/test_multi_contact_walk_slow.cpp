@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -373,9 +374,79 @@ TEST(MultiContactWalkSlow, JvrcWristsStickInTheHandsSwings) {
 // unplanned torsion and roll (JvrcPalmTorsionIsTheWristYawFriction; docs/control.md "what turns
 // the palms") and freezes the wrist in the hands' swings (JvrcWristsStickInTheHandsSwings); with
 // the arms' friction off it falls at 20.9 s (a late palm touchdown; the frictionless wrist spins).
+// With JVRC-1's reflected rotor inertia (`--set armature.enabled=true --set
+// plant.solver_iterations=50`, JvrcWithItsRotorInertia... below) it falls at 18.9 s, in the second
+// cycle's RH touchdown (the left knee at its rating, the swings ending 5.8-6.9 cm off).
 TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_multi_contact");
   expectTheWalkSucceeds(run, "jvrc1.yaml");
+}
+
+// JVRC-1's drives' reflected rotor inertia (the robot config's `armature:`, AIST's values; off by
+// default until every JVRC-1 scenario is re-measured with it) in the controller's model and the
+// plant, on the 0.90 m plates, ideal plant, the first 18 s (docs/control.md, "JVRC-1 on the 45°
+// plates with its rotor inertia"): Table 1's arm friction now acts on joints of 0.09-0.12 kg·m²
+// more, and K = 20 diag(M) grows with them. The wrists no longer stick in the hands' swings (the
+// RH move's wrist joints turn 1.1 rad, against <= 0.4 mrad without), the first cycle's swings end
+// 2.0 / 2.5 cm off (7.4 cm without), and in every quadruple hold each palm's measured σ_z stays
+// within 0.02 of the plan's (phase means; the issue's criterion 0.05). It falls at 18.9 s (the
+// disabled test above).
+TEST(MultiContactWalkSlow, JvrcWithItsRotorInertiaTheWristsFollowTheSwingsAndThePalmsCarryTheirRatios) {
+  const ScenarioRun run = runScenario(
+      "jvrc1/multi_contact_walk_high.yaml", "jvrc1_multi_contact_armature",
+      "--set duration=18.0 --set armature.enabled=true --set plant.solver_iterations=50 " +
+          kIdealPlant);
+  EXPECT_EQ(run.exit_code, 1) << run.output;  // the plan does not finish in 18 s
+  ASSERT_FALSE(run.summary["fell"].get<bool>()) << run.output;
+  const RunLog log = run.log();
+  // Per plan phase with both palms held: the palms' measured σ_z against the plan's, phase means.
+  struct Sums {
+    double n = 0, meas[2] = {0, 0}, des[2] = {0, 0};
+  };
+  std::map<int, Sums> holds;
+  const std::string palms[2] = {"left_palm", "right_palm"};
+  for (std::size_t k = 0; k < log.rows(); ++k) {
+    if (log["left_palm_enabled"][k] < 0.5 || log["right_palm_enabled"][k] < 0.5) continue;
+    Sums& h = holds[static_cast<int>(log["plan_phase"][k])];
+    h.n += 1;
+    for (int p = 0; p < 2; ++p) {
+      h.meas[p] += log[palms[p] + "_ratio_meas_z"][k];
+      h.des[p] += log[palms[p] + "_ratio_des_z"][k];
+    }
+  }
+  EXPECT_GE(holds.size(), 10u);  // phases 0-3, 5, 7-11, 13
+  double worst = 0.0;
+  for (const auto& [phase, h] : holds)
+    for (int p = 0; p < 2; ++p) {
+      const double gap = std::abs(h.meas[p] - h.des[p]) / h.n;
+      worst = std::max(worst, gap);
+      EXPECT_LT(gap, 0.03) << palms[p] << " in phase " << phase;  // measured <= 0.018
+    }
+  RecordProperty("worst_palm_sigma_z_gap", ::testing::PrintToString(worst));
+  // The first cycle's hand swings: where each palm ends, and the RH move's wrist joints.
+  auto swing = [&](const std::string& palm, int phase) {
+    std::vector<std::size_t> rows;
+    for (std::size_t k = 0; k < log.rows(); ++k)
+      if (log["plan_phase"][k] == phase && log[palm + "_enabled"][k] < 0.5) rows.push_back(k);
+    EXPECT_GT(rows.size(), 500u) << palm << " in phase " << phase;
+    if (rows.empty()) return std::pair{0.0, 1.0};
+    const std::size_t k = rows.back();
+    double wrist = 0.0;
+    for (const std::string joint : {"R_ELBOW_Y", "R_WRIST_R", "R_WRIST_Y"})
+      wrist = std::max(wrist, std::abs(log["q_" + joint][k] - log["q_" + joint][rows.front()]));
+    double e2 = 0.0;
+    for (const char* a : {"x", "y", "z"})
+      e2 += std::pow(log["true_" + palm + "_" + a][k] - log[palm + "_pos_des_" + a][k], 2);
+    return std::pair{wrist, std::sqrt(e2)};
+  };
+  const auto [lh_wrist, lh_end] = swing("left_palm", 4);
+  const auto [rh_wrist, rh_end] = swing("right_palm", 6);
+  std::printf("palms' sigma_z within %.4f; LH swing ends %.4f m off, RH %.4f m (wrist %.3f rad)\n",
+              worst, lh_end, rh_end, rh_wrist);
+  EXPECT_LT(lh_end, 0.03);     // 2.0 cm
+  EXPECT_LT(rh_end, 0.035);    // 2.5 cm (7.4 cm without the rotors)
+  EXPECT_GT(rh_wrist, 0.3);    // 1.1 rad (<= 0.4 mrad without)
+  (void)lh_wrist;
 }
 
 }  // namespace

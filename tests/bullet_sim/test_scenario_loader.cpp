@@ -10,6 +10,7 @@
 #include "mcid/config/plant_config_loader.hpp"
 #include "mcid/config/scenario_loader.hpp"
 #include "mcid/core/errors.hpp"
+#include "mcid/model/robot_model.hpp"
 
 namespace mcid::test {
 namespace {
@@ -238,6 +239,25 @@ TEST(ScenarioLoader, OverridesOfUnknownKeysAreErrors) {
             std::string::npos);
   EXPECT_NE(errorOf(minimal(), {"controller=3"}).find("--set can only override a scalar"),
             std::string::npos);
+}
+
+TEST(ScenarioLoader, TheRobotsArmatureIsOffUntilAScenarioTurnsItOn) {
+  // JVRC-1 ships AIST's armature with `enabled: false` (docs/your_robot.md, "Rotor inertia");
+  // `--set armature.enabled=true` reaches it, and the model built from the scenario carries it.
+  const std::string stand = scenarioDir() + "/jvrc1/stand.yaml";
+  const Scenario off = config::loadScenario(stand);
+  EXPECT_FALSE(off.robot.armature.enabled);
+  EXPECT_EQ(off.robot.armature.joints.size(), 32u);
+  EXPECT_FALSE(buildRobotModel(off.robot).hasArmature());
+  const Scenario on = config::loadScenario(stand, {"armature.enabled=true"});
+  const Model model = buildRobotModel(on.robot);
+  ASSERT_TRUE(model.hasArmature());
+  EXPECT_DOUBLE_EQ(model.armature()[model.jointIndex("R_WRIST_Y")], 0.1240);
+  EXPECT_DOUBLE_EQ(model.armature()[model.jointIndex("L_HIP_P")], 0.1925);
+  EXPECT_THROW(config::loadScenario(stand, {"armature.enabld=true"}), ConfigError);
+  // TALOS's URDF gives no armature: none.
+  EXPECT_FALSE(buildRobotModel(config::loadScenario(scenarioDir() + "/stand_hold.yaml").robot)
+                   .hasArmature());
 }
 
 TEST(PlantConfigLoader, ShippedRobotPlantSection) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "armature_reader.hpp"
 #include "yaml_node.hpp"
 
 #include "mcid/config/paths.hpp"
@@ -41,22 +42,25 @@ double armatureValue(const YamlNode& n) {
   return value;
 }
 
-/// `armature: {default: Ia, joints: {NAME: Ia, ...}}`. Joint names are checked against the
-/// model by buildRobotModel (the URDF is not parsed here).
-ArmatureConfig readArmature(const YamlNode& n) {
-  n.allowOnly({"default", "joints"});
-  ArmatureConfig a;
+}  // namespace
+
+ArmatureConfig readArmature(const YamlNode& n, ArmatureConfig a) {
+  n.allowOnly({"enabled", "default", "joints"});
+  a.enabled = n.getBool("enabled", a.enabled);
   if (n.has("default")) a.default_armature = armatureValue(n["default"]);
   if (n.has("joints")) {
     const YamlNode joints = n["joints"];
     if (!joints.isMap()) joints.fail("expected a map joint name -> armature (kg·m²)");
-    for (const auto& joint : joints.keys())
-      a.joints.emplace_back(joint, armatureValue(joints[joint]));
+    for (const auto& joint : joints.keys()) {
+      const double value = armatureValue(joints[joint]);
+      bool replaced = false;
+      for (auto& [name, v] : a.joints)
+        if (name == joint) v = value, replaced = true;
+      if (!replaced) a.joints.emplace_back(joint, value);
+    }
   }
   return a;
 }
-
-}  // namespace
 
 RobotConfig loadRobotConfig(const std::string& yaml_path) {
   const YamlNode root = YamlNode::loadFile(yaml_path);

@@ -5,6 +5,7 @@
 
 #include "controller_params_reader.hpp"
 #include "planning_yaml.hpp"
+#include "armature_reader.hpp"
 #include "plant_config_reader.hpp"
 #include "sensors_reader.hpp"
 #include "yaml_node.hpp"
@@ -297,8 +298,8 @@ Disturbance readDisturbance(const YamlNode& n) {
   return d;
 }
 
-/// The robot configuration's `key:` section (plant or sensors) as the scenario's base: the
-/// scenario's own section merged over it, so that `--set plant.x=` and `--set sensors.x=` reach
+/// The robot configuration's `key:` section (plant, sensors or armature) as the scenario's base:
+/// the scenario's own section merged over it, so that `--set plant.x=` and `--set sensors.x=` reach
 /// the robot's values. Each part is checked alone first, so messages name the file that holds the
 /// culprit. A scalar scenario section (`sensors: ideal`) replaces the robot's.
 template <class Check>
@@ -330,11 +331,14 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   // its sections are merged in.
   std::vector<std::string> early, late;
   for (const auto& o : scenario_overrides)
-    (o.rfind("plant.", 0) == 0 || o.rfind("sensors.", 0) == 0 ? late : early).push_back(o);
+    (o.rfind("plant.", 0) == 0 || o.rfind("sensors.", 0) == 0 || o.rfind("armature.", 0) == 0
+         ? late
+         : early)
+        .push_back(o);
   applyOverrides(root, early);
   root.allowOnly({"name", "robot", "world", "controller", "duration", "rates", "seed",
                   "initial_state", "disturbances", "sensors", "fall", "criteria",
-                  "self_collision_pairs", "plant", "wall_clock_qp_budget"});
+                  "self_collision_pairs", "plant", "armature", "wall_clock_qp_budget"});
   Scenario s;
   s.file = path;
   s.name = root.has("name") ? root["name"].asString() : std::filesystem::path(path).stem().string();
@@ -353,8 +357,13 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
       Scenario check;
       readSensors(n, s.robot, check);
     });
+    mergeRobotSection(root, robot_root, "armature",
+                      [&](const YamlNode& n) { readArmature(n, s.robot.armature); });
   }
   applyOverrides(root, late);
+  // The robot's drives as the scenario says (`armature.enabled`: a diagnosis switch; the values
+  // are the robot's).
+  if (root.has("armature")) s.robot.armature = readArmature(root["armature"], s.robot.armature);
   if (root.has("plant")) readPlantConfig(root["plant"], s.robot, s.plant);
   if (root.has("world")) s.world = readWorld(root["world"]);
   s.controller = readController(root["controller"], s.robot, param_overrides);

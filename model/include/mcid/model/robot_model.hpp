@@ -13,8 +13,8 @@ namespace mcid {
 /// or a negative or non-finite armature.
 Model buildRobotModel(const RobotConfig& robot, const UrdfOptions& options = {});
 
-/// The per-joint armature (model joint order) that `config` gives `model`'s joints; throws as
-/// buildRobotModel.
+/// The per-joint armature (model joint order) that `config` gives `model`'s joints (all 0 unless
+/// config.enabled); throws as buildRobotModel.
 Eigen::VectorXd armatureFor(const Model& model, const ArmatureConfig& config);
 
 }  // namespace mcid
