@@ -391,7 +391,8 @@ TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
 // 2.0 / 2.5 cm off (7.4 cm without), and in every quadruple hold each palm's measured σ_z stays
 // within 0.02 of the plan's (phase means; the criterion 0.05). It falls at 18.9 s (the
 // disabled test above).
-TEST(MultiContactWalkSlow, JvrcWithItsRotorInertiaTheWristsFollowTheSwingsAndThePalmsCarryTheirRatios) {
+TEST(MultiContactWalkSlow,
+     JvrcWithItsRotorInertiaTheWristsFollowTheSwingsAndThePalmsCarryTheirRatios) {
   const ScenarioRun run = runScenario(
       "jvrc1/multi_contact_walk_high.yaml", "jvrc1_multi_contact_armature",
       "--set duration=18.0 --set armature.enabled=true --set plant.solver_iterations=50 " +
@@ -443,9 +444,9 @@ TEST(MultiContactWalkSlow, JvrcWithItsRotorInertiaTheWristsFollowTheSwingsAndThe
   const auto [rh_wrist, rh_end] = swing("right_palm", 6);
   std::printf("palms' sigma_z within %.4f; LH swing ends %.4f m off, RH %.4f m (wrist %.3f rad)\n",
               worst, lh_end, rh_end, rh_wrist);
-  EXPECT_LT(lh_end, 0.03);     // 2.0 cm
-  EXPECT_LT(rh_end, 0.035);    // 2.5 cm (7.4 cm without the rotors)
-  EXPECT_GT(rh_wrist, 0.3);    // 1.1 rad (<= 0.4 mrad without)
+  EXPECT_LT(lh_end, 0.03);   // 2.0 cm
+  EXPECT_LT(rh_end, 0.035);  // 2.5 cm (7.4 cm without the rotors)
+  EXPECT_GT(rh_wrist, 0.3);  // 1.1 rad (<= 0.4 mrad without)
   (void)lh_wrist;
 }
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "armature_reader.hpp"
 #include "controller_params_reader.hpp"
 #include "planning_yaml.hpp"
-#include "armature_reader.hpp"
 #include "plant_config_reader.hpp"
 #include "sensors_reader.hpp"
 #include "yaml_node.hpp"

@@ -42,8 +42,8 @@ struct ForceSensorConfig {
 /// `joints` replacing it for the named ones. A property of the robot: the controller's model and
 /// the plant both carry it (buildRobotModel, robot_model.hpp).
 struct ArmatureConfig {
-  bool enabled = true;  ///< false: every joint's armature 0 (the names are still checked)
-  double default_armature = 0.0;                       ///< kg·m² (kg for a prismatic joint)
+  bool enabled = true;            ///< false: every joint's armature 0 (the names are still checked)
+  double default_armature = 0.0;  ///< kg·m² (kg for a prismatic joint)
   std::vector<std::pair<std::string, double>> joints;  ///< joint name -> armature
 };
 
