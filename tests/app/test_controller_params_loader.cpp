@@ -163,7 +163,7 @@ TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
 }
 
 // Eq. 13's contact anchors: the paper's planned positions by default (the code's and the
-// multi-contact preset's), touchdown on request and in the bipedal preset, which also re-plans
+// multi-contact preset's), touchdown on request and in the bipedal preset. Both presets re-plan
 // the centroidal reference for the plan clock (issue 10.5; docs/control.md).
 TEST(ControllerParamsLoader, EstimatorAnchor) {
   const ControllerParams bipedal =
@@ -173,7 +173,7 @@ TEST(ControllerParamsLoader, EstimatorAnchor) {
   const ControllerParams multi_contact =
       config::loadControllerParams(config::controllerPresetPath("multi_contact"));
   EXPECT_EQ(multi_contact.estimator.anchor, ContactAnchor::kPlanned);
-  EXPECT_FALSE(multi_contact.transitions.centroidal_replan.enabled);
+  EXPECT_TRUE(multi_contact.transitions.centroidal_replan.enabled);
   EXPECT_EQ(
       config::loadControllerParams(writeTempFile("default.yaml", "preset: x\n")).estimator.anchor,
       ContactAnchor::kPlanned);
