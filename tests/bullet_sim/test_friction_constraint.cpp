@@ -104,6 +104,35 @@ std::vector<double> referenceVelocity(const JointFrictionParams& p,
 
 const JointFrictionParams kTable1{};  // tau_S 5, tau_K 0.3, v 4, w_S 0.05
 
+/// The largest errors of a rig driven by a constant `tau` about a vertical axis for `steps` ticks
+/// against eq. 50's continuous solution for the joint's total inertia `inertia`.
+struct SlideErrors {
+  double timing_excess = 0.0;  ///< |w − w_ref| beyond two ticks of the motion, rad/s
+  double balance = 0.0;        ///< |I dw/dt − (τ + τ_f)|, Newton on the joint, N·m
+  double torque = 0.0;         ///< |τ_f + eq. 50 at w| once broken away (k ≥ settle), N·m
+};
+
+SlideErrors slideAgainstEq50(PendulumRig& rig, double inertia, double tau, int steps, int settle) {
+  const auto reference = referenceVelocity(kTable1, inertia, tau, steps);
+  SlideErrors e;
+  double previous = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double tau_f = rig.step(tau);
+    const double w = rig.qd();
+    // Newton on the joint: I dw/dt = tau + friction torque reported for the step.
+    e.balance = std::max(e.balance, std::abs(inertia * (w - previous) / kDt - (tau + tau_f)));
+    previous = w;
+    // A first-order scheme at 1 kHz (Stribeck level at the start-of-step speed, implicit viscous
+    // term) may lag the continuous solution by up to two ticks of its motion.
+    const double slope = (tau - frictionTorque(kTable1, reference[k])) / inertia;
+    e.timing_excess =
+        std::max(e.timing_excess, std::abs(w - reference[k]) - 2.0 * kDt * std::abs(slope));
+    // After the breakaway (w passes w_S within a few ms) the torque is eq. 50 at the new speed.
+    if (k >= settle) e.torque = std::max(e.torque, std::abs(tau_f + frictionTorque(kTable1, w)));
+  }
+  return e;
+}
+
 TEST(JointFriction, Eq50Function) {
   EXPECT_DOUBLE_EQ(stribeckLevel(kTable1, 0.0), 5.0);
   EXPECT_NEAR(stribeckLevel(kTable1, 10.0), 0.3, 1e-12);
@@ -140,31 +169,14 @@ TEST(JointFriction, SlidesAsEq50PredictsAboveStaticTorque) {
   PendulumRig rig(btVector3(0, 0, 1), 1.0, 0.3, 0.01, kTable1);
   const double tau = 8.0, inertia = rig.inertia_about_axis;
   const int steps = 2000;
-  const auto reference = referenceVelocity(kTable1, inertia, tau, steps);
-  const double terminal = reference.back();
+  const double terminal = referenceVelocity(kTable1, inertia, tau, steps).back();
   ASSERT_NEAR(terminal, (tau - 0.3) / 4.0, 1e-3);  // tau = tau_f(w*), w* ~ (8 - 0.3) / 4
-  double max_timing_excess = 0.0, max_torque_err = 0.0, max_balance_err = 0.0, previous = 0.0;
-  for (int k = 0; k < steps; ++k) {
-    const double tau_f = rig.step(tau);
-    const double w = rig.qd();
-    // Newton on the joint: I dw/dt = tau + friction torque reported for the step.
-    max_balance_err =
-        std::max(max_balance_err, std::abs(inertia * (w - previous) / kDt - (tau + tau_f)));
-    previous = w;
-    // A first-order scheme at 1 kHz (Stribeck level at the start-of-step speed, implicit viscous
-    // term) may lag the continuous solution by up to two ticks of its motion.
-    const double slope = (tau - frictionTorque(kTable1, reference[k])) / inertia;
-    max_timing_excess =
-        std::max(max_timing_excess, std::abs(w - reference[k]) - 2.0 * kDt * std::abs(slope));
-    // After the breakaway (w passes w_S within ~1 ms) the torque is eq. 50 at the new speed.
-    if (k >= 20)
-      max_torque_err = std::max(max_torque_err, std::abs(tau_f + frictionTorque(kTable1, w)));
-  }
-  RecordProperty("max_torque_error_Nm", ::testing::PrintToString(max_torque_err));
-  RecordProperty("max_timing_excess_rad_s", ::testing::PrintToString(max_timing_excess));
-  EXPECT_LT(max_timing_excess, 1e-3);  // rad/s
-  EXPECT_LT(max_balance_err, 1e-4);    // N·m
-  EXPECT_LT(max_torque_err, 0.02);     // N·m
+  const SlideErrors e = slideAgainstEq50(rig, inertia, tau, steps, 20);
+  RecordProperty("max_torque_error_Nm", ::testing::PrintToString(e.torque));
+  RecordProperty("max_timing_excess_rad_s", ::testing::PrintToString(e.timing_excess));
+  EXPECT_LT(e.timing_excess, 1e-3);  // rad/s
+  EXPECT_LT(e.balance, 1e-4);        // N·m
+  EXPECT_LT(e.torque, 0.02);         // N·m
   EXPECT_NEAR(rig.qd(), terminal, 1e-6);
 }
 
@@ -261,25 +273,11 @@ TEST(JointRotor, SlidesAsEq50PredictsOnTheLinkAndRotorInertia) {
   const double rotor = 0.2;
   PendulumRig rig(btVector3(0, 0, 1), 1.0, 0.3, 0.01, kTable1, rotor);
   const double tau = 8.0, inertia = rig.inertia_about_axis + rotor;
-  const int steps = 4000;
-  const auto reference = referenceVelocity(kTable1, inertia, tau, steps);
-  double max_timing_excess = 0.0, max_torque_err = 0.0, max_balance_err = 0.0, previous = 0.0;
-  for (int k = 0; k < steps; ++k) {
-    const double tau_f = rig.step(tau);
-    const double w = rig.qd();
-    max_balance_err =
-        std::max(max_balance_err, std::abs(inertia * (w - previous) / kDt - (tau + tau_f)));
-    previous = w;
-    const double slope = (tau - frictionTorque(kTable1, reference[k])) / inertia;
-    max_timing_excess =
-        std::max(max_timing_excess, std::abs(w - reference[k]) - 2.0 * kDt * std::abs(slope));
-    if (k >= 60)
-      max_torque_err = std::max(max_torque_err, std::abs(tau_f + frictionTorque(kTable1, w)));
-  }
-  RecordProperty("max_torque_error_Nm", ::testing::PrintToString(max_torque_err));
-  EXPECT_LT(max_timing_excess, 1e-3);  // rad/s
-  EXPECT_LT(max_balance_err, 1e-4);    // N·m
-  EXPECT_LT(max_torque_err, 0.02);     // N·m
+  const SlideErrors e = slideAgainstEq50(rig, inertia, tau, 4000, 60);
+  RecordProperty("max_torque_error_Nm", ::testing::PrintToString(e.torque));
+  EXPECT_LT(e.timing_excess, 1e-3);  // rad/s
+  EXPECT_LT(e.balance, 1e-4);        // N·m
+  EXPECT_LT(e.torque, 0.02);         // N·m
 }
 
 TEST(JointRotor, SticksBelowAndStopsWithTheRotorsMomentum) {

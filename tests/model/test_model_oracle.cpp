@@ -55,6 +55,15 @@ class Oracle : public ::testing::TestWithParam<OracleCase> {
   std::string label(const std::string& what) const {
     return caseName({GetParam(), 0}) + " " + what;
   }
+  /// Both sides at a random state: MuJoCo's, and ours with M and h computed.
+  State setDynamicState(SeededRng& rng) {
+    const State s = randomState(model_, rng);
+    oracle_.setState(s.q, s.v);
+    forwardKinematics(model_, data_, s.q, s.v);
+    computeMassMatrix(model_, data_);
+    computeBias(model_, data_);
+    return s;
+  }
   Model model_;
   Data data_;
   MujocoOracle oracle_;
@@ -68,11 +77,7 @@ TEST_P(Oracle, MassMatrixBiasAndGravity) {
   SeededRng rng(11);
   MaxError eM(label("M")), eh(label("h")), eg(label("g"));
   for (int k = 0; k < kStates; ++k) {
-    const State s = randomState(model_, rng);
-    oracle_.setState(s.q, s.v);
-    forwardKinematics(model_, data_, s.q, s.v);
-    computeMassMatrix(model_, data_);
-    computeBias(model_, data_);
+    setDynamicState(rng);
     computeGravity(model_, data_);
     const Eigen::MatrixXd M = oracle_.massMatrix();
     const Eigen::VectorXd h = oracle_.bias(), g = oracle_.gravity();
@@ -89,11 +94,7 @@ TEST_P(Oracle, InverseAndForwardDynamics) {
   SeededRng rng(13);
   MaxError eid(label("inverse dynamics")), efd(label("forward dynamics"));
   for (int k = 0; k < kStates; ++k) {
-    const State s = randomState(model_, rng);
-    oracle_.setState(s.q, s.v);
-    forwardKinematics(model_, data_, s.q, s.v);
-    computeMassMatrix(model_, data_);
-    computeBias(model_, data_);
+    setDynamicState(rng);
     Eigen::VectorXd a(model_.nv()), tau(model_.nv());
     for (int i = 0; i < model_.nv(); ++i) a[i] = rng.uniform(-3.0, 3.0);
     for (int i = 0; i < model_.nv(); ++i) tau[i] = rng.uniform(-50.0, 50.0);
