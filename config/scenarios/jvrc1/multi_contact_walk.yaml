@@ -20,6 +20,10 @@ controller:
   type: wbc
   preset: multi_contact
   params:
+    # Issue 10.5's centroidal re-plan off, as in JVRC-1's presets: TALOS's multi-contact preset
+    # (used here) re-plans since session 7, and with it multi_contact_walk_high.yaml falls at
+    # 19.3 s instead of 24.7 s on the ideal plant (not diagnosed; docs/control.md).
+    transitions: {centroidal_replan: {enabled: false}}
     tasks:
       base: {orientation: start}
       chest: {orientation: start, frame: WAIST_R_S}   # JVRC-1's chest link

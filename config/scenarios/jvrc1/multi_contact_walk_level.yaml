@@ -3,7 +3,7 @@
 # config/plans/jvrc1_multi_contact_level.yaml), LF → LH → RH → RF three times, 2.5 s cycles,
 # Table 3's ratios, the JVRC-1 multi-contact preset, Table 1's joint friction, compliant soles and
 # palms, the robot config's noise. Starts from the quadruple-support stance. The plan's CoM
-# height is the stance's (0.88 m). Ideal plant: falls at 6.1 s; what was measured and why:
+# height is the stance's (0.88 m). Ideal plant: falls at 6.0 s; what was measured and why:
 # docs/control.md, "JVRC-1 on level plates".
 name: jvrc1_multi_contact_walk_level
 robot: ../../robots/jvrc1.yaml
@@ -12,6 +12,10 @@ controller:
   type: wbc
   preset: multi_contact
   params:
+    # Issue 10.5's centroidal re-plan off, as in JVRC-1's presets: TALOS's multi-contact preset
+    # (used here) re-plans since session 7, and with it multi_contact_walk_high.yaml falls at
+    # 19.3 s instead of 24.7 s on the ideal plant (not diagnosed; docs/control.md).
+    transitions: {centroidal_replan: {enabled: false}}
     tasks:
       base: {orientation: start}
       chest: {orientation: start, frame: WAIST_R_S}
