@@ -124,6 +124,15 @@ def plot_friction(header, c, out):
                              "friction_torques.png")
 
 
+def write_figure(fig, path, dpi=100):
+    """A diagnosis script's one figure: laid out, written to `path`, closed, its path printed."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    print(path)
+    return 0
+
+
 def save(fig, out, filename):
     path = os.path.join(out, filename)
     fig.savefig(path, dpi=110)

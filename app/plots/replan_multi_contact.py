@@ -26,7 +26,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_run import plt, read_log, run_log  # noqa: E402
+from plot_run import plt, read_log, run_log, write_figure  # noqa: E402
 
 MODES = [("plan", "plan-time reference, 50 N (before)"), ("replan", "re-plan, 50 N (the preset)"),
          ("replan_td", "re-plan, touchdown anchors, 50 N"), ("plan_10n", "plan-time reference, 10 N"),
@@ -163,10 +163,7 @@ def main(argv):
     for a in ax.flat[:3]:
         a.set_xlabel("time (s)")
     fig.suptitle("TALOS, level multi-contact walk: plan-time reference against the re-plan (issue 10.5)")
-    fig.tight_layout()
-    fig.savefig(out, dpi=100)
-    print(out)
-    return 0
+    return write_figure(fig, out, dpi=100)
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_run import plt, read_log, run_log  # noqa: E402
+from plot_run import plt, read_log, run_log, write_figure  # noqa: E402
 
 
 def main(argv):
@@ -45,10 +45,7 @@ def main(argv):
     bottom.set_xlabel("time (s)")
     top.legend(fontsize=8)
     top.set_title("TALOS standing: the QP's vertical force against the soles'")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    print(out)
-    return 0
+    return write_figure(fig, out, dpi=110)
 
 
 if __name__ == "__main__":
