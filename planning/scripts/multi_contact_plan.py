@@ -59,6 +59,11 @@ def main():
                    help="desired local CoP of the palms (palm frame x, y)")
     a.add_argument("--palm-yaw", type=float, default=0.0,
                    help="degrees the left palm turns about the plate normal (the right one mirrors)")
+    a.add_argument("--left-palm-turn", type=float, default=0.0,
+                   help="degrees the left palm turns about the plate normal on top of --palm-yaw, "
+                        "for a robot whose palm frames are not mirror images (TALOS: 180, its right "
+                        "palm frame is the left's mirror turned 180 deg about the normal; "
+                        "docs/control.md, 'The hands' reach from the walking posture')")
     a.add_argument("--friction", type=float, default=0.7)
     a.add_argument("--palm-friction", type=float,
                    help="the palms' friction coefficient (default --friction): on a plate slanted by "
@@ -73,7 +78,7 @@ def main():
     o = a.parse_args()
 
     beta = math.radians(o.slope)
-    rpy = {"left_palm": palm_rpy(beta, math.radians(o.palm_yaw)),
+    rpy = {"left_palm": palm_rpy(beta, math.radians(o.palm_yaw + o.left_palm_turn)),
            "right_palm": palm_rpy(beta, -math.radians(o.palm_yaw))}
     hx, hy = 0.5 * o.palm_size[0], 0.5 * o.palm_size[1]
     left = [[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]]

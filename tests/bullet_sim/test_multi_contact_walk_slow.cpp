@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenario_runs.hpp"
@@ -28,6 +29,7 @@ namespace mcid::test {
 namespace {
 
 constexpr const char* kWalk = "multi_contact_walk_level.yaml";
+constexpr const char* kReachWalk = "multi_contact_walk_level_reach.yaml";
 
 // Worst |q̇_j| / q̇_max,j over the run (joints with a finite velocity limit).
 double worstSpeedRatio(const RunLog& log, const std::string& robot_file) {
@@ -293,6 +295,107 @@ TEST(MultiContactWalkSlow, SurvivesWaistPushesMidWalk) {
     SCOPED_TRACE(force);
     expectTheWalkSucceeds(run);
   }
+}
+
+// Issue 11.1, the paper's start: the hands reach for the plates from the walking posture in the
+// plan's first phase, then the same walk (multi_contact_walk_level_reach.yaml: the plan's left
+// palm target turned 180° about the plate normal, docs/control.md "The hands' reach from the
+// walking posture"), with the robot configuration's sensing, latency and model error. Measured
+// (seed 1): final CoM 0.50 cm, palm ratio errors <= 0.026 per hold, joint speeds <= 0.65 of their
+// limits (arm_right_5, in the reach), contacts move <= 9.5 mm (the right sole, settling after the
+// walk's last landing, which the F/T registers on the sole's edge 2 cm off its plan: issue 10.5's
+// open touchdown policy); seeds 1-10: docs/control.md.
+TEST(MultiContactWalkSlow, ReachesThePlatesFromTheWalkingPostureAndWalks) {
+  const ScenarioRun run = runScenario(kReachWalk, "multi_contact_reach");
+  const WalkFigures f = expectTheWalkSucceeds(run);
+  std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
+              f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
+  EXPECT_LE(f.final_com_error, 0.007);
+  EXPECT_LE(f.worst_palm_error, 0.03);
+  EXPECT_LE(f.worst_speed_ratio, 0.7);
+}
+
+/// What the reach (the plan's first phase, feet only, until `reach_end`) did to the left arm and
+/// the body.
+struct ReachFigures {
+  double left_wrist_max = 0.0;     ///< max arm_left_7 position (its range: ±0.68 rad)
+  double left_wrist_torque = 0.0;  ///< max |τ| of arm_left_7 (its rating: 8 N·m)
+  double left_knee_min = 1e9;      ///< min leg_left_4 position (the walking posture: 0.80 rad)
+  double torso_pitch_max = 0.0;    ///< max torso_2 position
+  double palm_error_at_end = 0.0;  ///< the left palm's true position from its target at the end, m
+};
+
+ReachFigures reachFigures(const RunLog& log, double reach_end) {
+  ReachFigures r;
+  const auto& t = log["time"];
+  for (std::size_t k = 0; k < log.rows() && t[k] <= reach_end; ++k) {
+    r.left_wrist_max = std::max(r.left_wrist_max, log["q_arm_left_7_joint"][k]);
+    r.left_wrist_torque = std::max(r.left_wrist_torque, std::abs(log["tau_arm_left_7_joint"][k]));
+    r.left_knee_min = std::min(r.left_knee_min, log["q_leg_left_4_joint"][k]);
+    r.torso_pitch_max = std::max(r.torso_pitch_max, log["q_torso_2_joint"][k]);
+    Eigen::Vector3d e;
+    for (int a = 0; a < 3; ++a) {
+      const std::string axis(1, "xyz"[a]);
+      e[a] = log["left_palm_pos_des_" + axis][k] - log["true_left_palm_" + axis][k];
+    }
+    r.palm_error_at_end = e.norm();
+  }
+  return r;
+}
+
+Eigen::Matrix3d palmRotationAtStart(const RunLog& log, const std::string& palm) {
+  const auto angle = [&](const char* a) { return log["true_" + palm + "_" + a][0]; };
+  return (Eigen::AngleAxisd(angle("yaw"), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(angle("pitch"), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(angle("roll"), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// The diagnosis behind the turned palm (docs/control.md, "The hands' reach from the walking
+// posture"). TALOS's palm frames are not mirror images: in the walking posture (mirror-symmetric
+// joint angles) the right palm's frame is the left's mirrored in the sagittal plane and turned
+// 180° about its normal, so the plan's equal palm targets ask the two arms for non-mirror
+// postures. The right arm's is reachable; the left one's is not from there: with the plan's
+// equal targets (multi_contact_level.yaml) the left palm leaves its path from 0.45 s, the 1e4
+// palm pose task takes the legs and the torso (the left knee straightens from 0.80 to 0.0 rad,
+// the torso pitches 0.69 rad), arm_left_7 reaches its 8 N·m rating and then its +0.68 rad limit
+// (where the stance IK at the plates puts it too), the palm ends the reach 17 cm off its target
+// and the robot falls. Turned (the reach scenario, whose reach also takes 2.5 s instead of 1.5 s),
+// the reach needs at most 2.5 N·m of that wrist and keeps the palm within 1 cm (1.7 mm at the end).
+// Ideal plant: the mechanism is deterministic (the robot config's sensing gives the same fall, and
+// so do Table 1's friction off, K without J_r, and equal targets with a 3.0 or 4.5 s reach).
+TEST(MultiContactWalkSlow, WithEqualPalmTargetsTheLeftArmCannotReachFromTheWalkingPosture) {
+  const std::string plant = "--set duration=4.0 " + kIdealPlant;
+  const ScenarioRun equal =
+      runScenario(kReachWalk, "multi_contact_reach_equal",
+                  "--set controller.plan=../plans/multi_contact_level.yaml " + plant);
+  const ScenarioRun turned = runScenario(kReachWalk, "multi_contact_reach_turned", plant);
+  ASSERT_FALSE(equal.summary.is_null()) << equal.output;
+  ASSERT_FALSE(turned.summary.is_null()) << turned.output;
+  const RunLog equal_log = equal.log();
+  // The frames: R_right = S R_left S Rz(π) at t = 0, S the sagittal mirror.
+  const Eigen::Matrix3d S = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
+  const Eigen::Matrix3d mirrored_turned =
+      S * palmRotationAtStart(equal_log, "left_palm") * S *
+      Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_LE((mirrored_turned - palmRotationAtStart(equal_log, "right_palm")).norm(), 0.02);
+  const ReachFigures e = reachFigures(equal_log, 1.5);
+  const ReachFigures t = reachFigures(turned.log(), 2.5);
+  for (const auto& [name, r] : {std::pair{"equal targets", e}, std::pair{"turned", t}})
+    std::printf("%s: wrist %.3f rad, %.2f N·m, knee %.3f rad, torso %.3f rad, palm %.4f m\n", name,
+                r.left_wrist_max, r.left_wrist_torque, r.left_knee_min, r.torso_pitch_max,
+                r.palm_error_at_end);
+  EXPECT_FALSE(equal.summary["success"].get<bool>());
+  EXPECT_GE(e.left_wrist_max, 0.66);
+  EXPECT_GE(e.left_wrist_torque, 7.99);
+  EXPECT_LE(e.left_knee_min, 0.1);
+  EXPECT_GE(e.torso_pitch_max, 0.5);
+  EXPECT_GE(e.palm_error_at_end, 0.12);
+  EXPECT_LE(t.left_wrist_max, 0.1);
+  EXPECT_LE(t.left_wrist_torque, 4.0);
+  EXPECT_GE(t.left_knee_min, 0.7);
+  EXPECT_LE(t.torso_pitch_max, 0.05);
+  EXPECT_LE(t.palm_error_at_end, 0.005);
 }
 
 // Issue 11.1 on the paper's 45° plates (OPEN, disabled until it passes): TALOS with its hands
