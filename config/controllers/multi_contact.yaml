@@ -48,7 +48,7 @@ qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_it
 # under the plan clock": level walk seeds 1-10, 8 of 10 finish within 3 cm against 5 of 10 with
 # the plan-time reference). At 50 N every palm hold of the plan clock runs to its 0.2 s timeout (a
 # palm lands at σ = 0 and rests at <= 28 N); 10 N detects the palms but is not taken (same section).
-transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0}}
+transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0}}
 safety: {decay_time: 0.2, joint_damping: 20.0}
 measurement_check: {position_margin: 0.2, velocity_factor: 3.0, max_force: 1.0e4, max_torque: 2.0e3, max_acceleration: 200.0, max_angular_velocity: 30.0, max_time_step: 0.05}
 torque_limit_fraction: 1.0

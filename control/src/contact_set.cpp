@@ -80,8 +80,7 @@ void ContactSet::updateKinematics(const Model& /*model*/, const Data& data) {
 
 void ContactSet::updateMeasuredWrenches(const Model& model,
                                         const Data& data,
-                                        const RobotMeasurements& m,
-                                        double threshold) {
+                                        const RobotMeasurements& m) {
   for (int c = 0; c < size(); ++c) {
     const ContactDescription& d = descriptions_[c];
     ContactState& s = states_[c];
@@ -98,7 +97,7 @@ void ContactSet::updateMeasuredWrenches(const Model& model,
     s.wrench_measured = shiftWrench(at_sensor, X.translation, s.anchor);
     const double normal = s.surface_pose.rotation.col(2).dot(s.wrench_measured.head<3>());
     s.measured_normal_force = normal;
-    s.force_sensor_in_contact = normal > threshold;
+    s.force_sensor_in_contact = normal > d.touchdown_force_threshold;
   }
 }
 

@@ -28,9 +28,15 @@ double microseconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
+bool isHand(const RobotConfig& robot, const std::string& surface_name) {
+  const int s = robot.surfaceIndex(surface_name);
+  return s >= 0 && robot.surfaces[s].kind == ContactSurfaceConfig::Kind::kHand;
+}
+
 std::vector<ContactDescription> describeContacts(const Model& model,
                                                  const RobotConfig& robot,
-                                                 const ContactPlan& plan) {
+                                                 const ContactPlan& plan,
+                                                 const ContactTransitionParams& transitions) {
   std::vector<ContactDescription> out;
   for (const PlanContact& pc : plan.contacts) {
     const int s = robot.surfaceIndex(pc.name);
@@ -41,6 +47,8 @@ std::vector<ContactDescription> describeContacts(const Model& model,
     d.frame = model.frameIndex(robot.surfaces[s].frame);
     d.vertices = pc.vertices;
     d.friction = pc.friction;
+    d.touchdown_force_threshold = isHand(robot, pc.name) ? transitions.hand_contact_force_threshold
+                                                         : transitions.contact_force_threshold;
     for (std::size_t f = 0; f < robot.force_sensors.size(); ++f) {
       if (robot.force_sensors[f].surface != pc.name) continue;
       d.force_sensor = static_cast<int>(f);
@@ -49,11 +57,6 @@ std::vector<ContactDescription> describeContacts(const Model& model,
     out.push_back(std::move(d));
   }
   return out;
-}
-
-bool isHand(const RobotConfig& robot, const std::string& surface_name) {
-  const int s = robot.surfaceIndex(surface_name);
-  return s >= 0 && robot.surfaces[s].kind == ContactSurfaceConfig::Kind::kHand;
 }
 
 /// The controller's parameters with the QP chain's time budget resolved (qpTimeLimitUs).
@@ -74,7 +77,7 @@ WholeBodyController::Impl::Impl(const Model& m,
     : model(m),
       robot(r),
       params(withQpBudget(p)),
-      contacts(m, describeContacts(m, r, plan)),
+      contacts(m, describeContacts(m, r, plan, p.transitions)),
       follower(std::move(plan),
                std::move(centroidal),
                contacts,
@@ -248,7 +251,7 @@ void WholeBodyController::Impl::estimate(const RobotMeasurements& meas, double d
 void WholeBodyController::Impl::updateModel(const RobotMeasurements& meas) {
   computeAllTerms(model, *data, estimator.configuration(), estimator.velocity());
   contacts.updateKinematics(model, *data);
-  contacts.updateMeasuredWrenches(model, *data, meas, params.transitions.contact_force_threshold);
+  contacts.updateMeasuredWrenches(model, *data, meas);
 }
 
 void WholeBodyController::Impl::updateReferences(double dt) {

@@ -162,8 +162,27 @@ TEST(ControllerParamsLoader, BadFilesNameTheKeyPath) {
             std::string::npos);
   EXPECT_NE(errorOf("qp: {solver: osqp}").find("qp.solver: expected auto, active-set or ipopt"),
             std::string::npos);
+  EXPECT_NE(errorOf("transitions: {hand_contact_force_threshold: 0}")
+                .find("transitions.hand_contact_force_threshold: hand_contact_force_threshold "
+                      "must be > 0 N"),
+            std::string::npos);
   EXPECT_NE(errorOf("preset: x\n", {"torque_law.lambda=3"}).find("torque_law: no such key"),
             std::string::npos);
+}
+
+// Section 5.1's contact detection: feet and hands each at their own normal force, 50 N in every
+// shipped preset (10 N for the palms is measured in docs/control.md, issue 10.5, not shipped).
+TEST(ControllerParamsLoader, TouchdownThresholdsPerKindOfContact) {
+  for (const char* preset : {"bipedal", "multi_contact"}) {
+    const ControllerParams p = config::loadControllerParams(config::controllerPresetPath(preset));
+    EXPECT_EQ(p.transitions.contact_force_threshold, 50.0) << preset;
+    EXPECT_EQ(p.transitions.hand_contact_force_threshold, 50.0) << preset;
+  }
+  const ControllerParams p =
+      config::loadControllerParams(config::controllerPresetPath("multi_contact"),
+                                   {"transitions.hand_contact_force_threshold=10"});
+  EXPECT_EQ(p.transitions.hand_contact_force_threshold, 10.0);
+  EXPECT_EQ(p.transitions.contact_force_threshold, 50.0);
 }
 
 // Eq. 13's contact anchors: the paper's planned positions by default (the code's and the

@@ -31,3 +31,4 @@ mcid_add_test(test_qp_budget_closed_loop SOURCES test_qp_budget_closed_loop.cpp
               LIBS mcid::control mcid::bullet_sim mcid::config mcid::testing)
 mcid_add_test(test_qp_formulation SOURCES test_qp_formulation.cpp LIBS mcid::control)
 mcid_add_test(test_contact_priority SOURCES test_contact_priority.cpp LIBS mcid::control)
+mcid_add_test(test_touchdown_threshold SOURCES test_touchdown_threshold.cpp LIBS mcid::control)

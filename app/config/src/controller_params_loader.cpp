@@ -313,11 +313,18 @@ ControllerParams readControllerParams(const YamlNode& root) {
   }
   if (root.has("transitions")) {
     const YamlNode t = root["transitions"];
-    t.allowOnly({"ramp_time", "contact_force_threshold", "max_phase_shift", "catch_up_time",
-                 "descent_speed", "measured_zmp_min_weight_fraction", "centroidal_replan"});
+    t.allowOnly({"ramp_time", "contact_force_threshold", "hand_contact_force_threshold",
+                 "max_phase_shift", "catch_up_time", "descent_speed",
+                 "measured_zmp_min_weight_fraction", "centroidal_replan"});
     p.transitions.ramp_time = t.getDouble("ramp_time", p.transitions.ramp_time);
     p.transitions.contact_force_threshold =
         t.getDouble("contact_force_threshold", p.transitions.contact_force_threshold);
+    p.transitions.hand_contact_force_threshold =
+        t.getDouble("hand_contact_force_threshold", p.transitions.hand_contact_force_threshold);
+    if (!(p.transitions.contact_force_threshold > 0.0))
+      t["contact_force_threshold"].fail("contact_force_threshold must be > 0 N");
+    if (!(p.transitions.hand_contact_force_threshold > 0.0))
+      t["hand_contact_force_threshold"].fail("hand_contact_force_threshold must be > 0 N");
     p.transitions.max_phase_shift = t.getDouble("max_phase_shift", p.transitions.max_phase_shift);
     p.transitions.catch_up_time = t.getDouble("catch_up_time", p.transitions.catch_up_time);
     if (!(p.transitions.catch_up_time > 0.0))

@@ -24,6 +24,9 @@ struct ContactDescription {
   double friction = 0.7;                  ///< μ of the friction pyramid (eq. 3)
   int force_sensor = -1;                  ///< index into RobotMeasurements::wrenches, -1: none
   FrameIndex sensor_frame = 0;            ///< frame the sensor's wrench is expressed in
+  /// N of measured normal force above which the F/T registers the contact: section 5.1's contact
+  /// detection, which ends a swing early or a late-touchdown hold.
+  double touchdown_force_threshold = 50.0;
 };
 
 /// What a contact is this tick. World frame, wrenches [force; moment about the anchor] acting on
@@ -83,11 +86,8 @@ class ContactSet {
   /// Surface pose, anchor, W_l, anchor Jacobian and J̇α from data (computeAllTerms done).
   void updateKinematics(const Model& model, const Data& data);
   /// F/T readings → world wrenches at the anchors (needs updateKinematics and frame poses).
-  /// A contact is "in contact" when its normal force exceeds `contact_force_threshold` (N).
-  void updateMeasuredWrenches(const Model& model,
-                              const Data& data,
-                              const RobotMeasurements& m,
-                              double contact_force_threshold);
+  /// A contact is "in contact" when its normal force exceeds its touchdown_force_threshold.
+  void updateMeasuredWrenches(const Model& model, const Data& data, const RobotMeasurements& m);
   /// wrench_reference = W_l ρ_l for every contact from the QP's ρ (all generators).
   void updateReferenceWrenches(const Eigen::Ref<const Eigen::VectorXd>& rho);
 

@@ -45,9 +45,13 @@ struct ContactLinkParams {
 
 struct ContactTransitionParams {
   double ramp_time = 0.05;              ///< s: activation ramp of a contact in and out
-  double contact_force_threshold = 50;  ///< N of normal force for touchdown detection
-  double max_phase_shift = 0.2;         ///< s: contact-detection adjustment of a phase (5.1)
-  double catch_up_time = 0.1;           ///< s of wall time over which an early landing is caught up
+  double contact_force_threshold = 50;  ///< N of normal force for touchdown detection (feet)
+  /// N of normal force for a hand's touchdown detection. A palm lands at σ = 0 (Table 3's
+  /// quadruple support loads it from 0), so it rests on its plate with 10-30 N and never reaches
+  /// the feet's 50 N: every palm landing would hold the plan clock to its timeout (issue 10.5).
+  double hand_contact_force_threshold = 50;
+  double max_phase_shift = 0.2;  ///< s: contact-detection adjustment of a phase (5.1)
+  double catch_up_time = 0.1;    ///< s of wall time over which an early landing is caught up
   /// m/s: a late landing's target moves on into the surface while plan time holds (0: stays)
   double descent_speed = 0.0;
   /// The measured ZMP (DCM feedback) is updated only while the sensed vertical force exceeds this
