@@ -22,8 +22,12 @@ directories of config/scenarios/multi_contact_walk_level.yaml:
   the QP's against the F/T's and against minus the wrist yaw joint's friction torque (the plant's
   eq. 50); each palm's CoP across the palm (its local y), QP against F/T, with the polygon's
   edges; each palm's true rotation about its normal and roll about its along-slope axis.
+- walk OUT.png DIR=LABEL ...: one column per run of a 45° plate walk, the whole run (JVRC-1,
+  docs/control.md, "JVRC-1 on the 45° plates (session 8)"): each palm's F/T CoP distance from the
+  palm's centre (the QP plans 0); each palm's true rotation about its normal; each palm's true
+  height (a palm sliding down its plate); the CoM estimate's error in y (eq. 13's anchors).
 
-usage: /usr/bin/python3 app/plots/plot_multi_contact.py diagnosis|forces|lean|palms OUT.png DIR[=LABEL] ...
+usage: /usr/bin/python3 app/plots/plot_multi_contact.py diagnosis|forces|lean|palms|walk OUT.png DIR[=LABEL] ...
 """
 import os
 import sys
@@ -211,7 +215,37 @@ def palms(rs, path):
     finish(fig, axes, "JVRC-1 on the 45° plates: what turns the fingertip palms (first cycle)", path)
 
 
-MODES = {"diagnosis": diagnosis, "forces": forces, "lean": lean, "palms": palms}
+def walk(rs, path):
+    fig, axes = plt.subplots(4, len(rs), figsize=(5.5 * len(rs), 11), sharex="col", squeeze=False)
+    for j, (label, _, c) in enumerate(rs):
+        t = np.asarray(c["time"])
+        for palm in ("left_palm", "right_palm"):
+            on = (np.asarray(c[palm + "_enabled"]) > 0.5) & (np.asarray(c[palm + "_activation"]) > 0.999)
+            f, n = palm_frame_wrenches(c, palm, "meas")
+            cop = np.hypot(n[:, 1], n[:, 0]) / np.maximum(f[:, 2], 1e-6)
+            axes[0, j].plot(t, np.where(on & (f[:, 2] > 10), 100 * cop, np.nan), linewidth=0.6,
+                            label=f"{palm}: |CoP| (F/T)")
+            axes[1, j].plot(t, np.degrees(twist_about_normal(c, palm)), label=palm + " about its normal")
+            axes[2, j].plot(t, 100 * np.asarray(c[f"true_{palm}_z"]), label=palm + " z (true)")
+        axes[0, j].set_ylim(0, 5)
+        axes[0, j].set_ylabel("cm from the palm centre")
+        axes[0, j].set_title(label)
+        axes[1, j].set_ylim(-120, 120)
+        axes[1, j].set_ylabel("deg (true)")
+        axes[2, j].set_ylim(75, 100)
+        axes[2, j].set_ylabel("cm")
+        ax = axes[3, j]
+        ax.plot(t, 100 * (np.asarray(c["com_est_y"]) - np.asarray(c["true_com_y"])), label="CoM y, est − true")
+        ax.plot(t, 100 * (np.asarray(c["true_com_y"]) - np.asarray(c["com_des_y"])), linewidth=0.8,
+                label="CoM y, true − plan")
+        ax.set_ylim(-10, 10)
+        ax.set_ylabel("cm")
+        ax.set_xlabel("time (s)")
+        ax.set_xlim(0, 36.0)
+    finish(fig, axes, "JVRC-1 on the 45° plates: the palms' support, turn and slide; the CoM estimate", path)
+
+
+MODES = {"diagnosis": diagnosis, "forces": forces, "lean": lean, "palms": palms, "walk": walk}
 
 
 def main(argv):

@@ -45,7 +45,7 @@ double worstSpeedRatio(const RunLog& log, const std::string& robot_file) {
   return worst;
 }
 
-/// What the README states of a walk, measured by expectTheWalkSucceeds.
+/// What the README states of a walk, measured by measureWalk.
 struct WalkFigures {
   double final_com_error = 0.0;   ///< m
   double worst_palm_error = 0.0;  ///< |mean measured − σ_z| of the worst palm hold
@@ -53,27 +53,30 @@ struct WalkFigures {
   double worst_slip = 0.0;  ///< m
 };
 
-// The success criteria of issue 11.1 on one run (of TALOS unless `robot_file` names another).
-WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file = "") {
+/// One palm in one quadruple-support hold: its measured vertical ratio's mean error to σ_z.
+struct PalmHold {
+  double start = 0.0;  ///< s
+  std::string palm;
+  double error = 0.0;
+};
+
+/// Issue 11.1's log-side figures of one run: the palms' holds, the joints' speeds, the slips.
+struct WalkMeasures {
   WalkFigures figures;
-  EXPECT_EQ(run.exit_code, 0) << run.output;
-  if (run.exit_code != 0) return figures;
-  EXPECT_FALSE(run.summary["fell"].get<bool>());
-  EXPECT_LE(run.metric("plan_time_left"), 0.05);
-  figures.final_com_error = run.metric("final_com_error_xy");
-  EXPECT_LE(figures.final_com_error, 0.03);
-  EXPECT_EQ(run.metric("measurement_rejections"), 0.0);
-  EXPECT_EQ(run.metric("qp_failures"), 0.0);
-  const RunLog log = run.log();
-  figures.worst_speed_ratio = worstSpeedRatio(log, robot_file);
-  EXPECT_LE(figures.worst_speed_ratio, 1.0);
+  int holds = 0;
+  std::vector<PalmHold> palm_holds;
+  std::map<std::string, double> slip;  ///< contact -> worst displacement in a support episode (m)
+};
+
+WalkMeasures measureWalk(const RunLog& log, const std::string& robot_file) {
+  WalkMeasures m;
+  m.figures.worst_speed_ratio = worstSpeedRatio(log, robot_file);
   // Quadruple-support holds: every tick with all four contacts registered, past the first
   // 0.3 s of the hold (the ratios are interpolated through it; the F/T signal settles): the
-  // palm's measured vertical ratio, averaged over each hold, within 0.05 of σ_z.
+  // palm's measured vertical ratio, averaged over each hold, against σ_z.
   const auto& t = log["time"];
   const auto& phase = log["plan_phase"];
   std::vector<std::string> all{"left_sole", "right_sole", "left_palm", "right_palm"};
-  int holds = 0;
   for (std::size_t i = 0; i < log.rows();) {
     auto quad = [&](std::size_t k) {
       for (const auto& c : all)
@@ -96,15 +99,14 @@ WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& rob
         }
       }
       if (n > 0) {
-        EXPECT_LE(std::abs(error / n), 0.05) << palm << " in the hold from t = " << t[i] << " s";
-        figures.worst_palm_error = std::max(figures.worst_palm_error, std::abs(error / n));
+        m.palm_holds.push_back({t[i], palm, error / n});
+        m.figures.worst_palm_error = std::max(m.figures.worst_palm_error, std::abs(error / n));
       }
     }
-    ++holds;
+    ++m.holds;
     i = end;
   }
-  EXPECT_GE(holds, 12);  // 3 cycles × 4 moves (and the start and stop holds)
-  // No slip: per support episode (enabled and fully ramped in), the contact's true horizontal
+  // Slip: per support episode (enabled and fully ramped in), the contact's true horizontal
   // displacement from where the episode started.
   for (const auto& c : all) {
     const auto& x = log["true_" + c + "_x"];
@@ -124,10 +126,29 @@ WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& rob
       }
       worst = std::max(worst, std::hypot(x[k] - x[start], y[k] - y[start]));
     }
-    EXPECT_LE(worst, 0.01) << c << " slips";
-    figures.worst_slip = std::max(figures.worst_slip, worst);
+    m.slip[c] = worst;
+    m.figures.worst_slip = std::max(m.figures.worst_slip, worst);
   }
-  return figures;
+  return m;
+}
+
+// The success criteria of issue 11.1 on one run (of TALOS unless `robot_file` names another).
+WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file = "") {
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  if (run.exit_code != 0) return {};
+  EXPECT_FALSE(run.summary["fell"].get<bool>());
+  EXPECT_LE(run.metric("plan_time_left"), 0.05);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.03);
+  EXPECT_EQ(run.metric("measurement_rejections"), 0.0);
+  EXPECT_EQ(run.metric("qp_failures"), 0.0);
+  WalkMeasures m = measureWalk(run.log(), robot_file);
+  m.figures.final_com_error = run.metric("final_com_error_xy");
+  EXPECT_LE(m.figures.worst_speed_ratio, 1.0);
+  for (const PalmHold& h : m.palm_holds)
+    EXPECT_LE(std::abs(h.error), 0.05) << h.palm << " in the hold from t = " << h.start << " s";
+  EXPECT_GE(m.holds, 12);  // 3 cycles × 4 moves (and the start and stop holds)
+  for (const auto& [contact, slip] : m.slip) EXPECT_LE(slip, 0.01) << contact << " slips";
+  return m.figures;
 }
 
 /// One hold of the plan clock (rate 0, section 5.1's late touchdown): when, for how long, the
@@ -493,20 +514,71 @@ TEST(MultiContactWalkSlow, JvrcWristsStickInTheHandsSwings) {
 }
 
 // The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback (OPEN, disabled until it
-// passes), on the 0.90 m plates (jvrc1/multi_contact_walk_high.yaml; at 0.80 m the four-contact
-// chain nearly locks the CoM's forward lean, docs/control.md "the closed chain's CoM mobility").
-// With the hands' local CoP at 1e4 and the contact-acceleration rows at 0.2 (session 6) it falls
-// at 24.7 s on the ideal plant and at 8.7 / 7.8 / 20.2 / 8.5 s (seeds 1-4) with the robot
-// config's sensing. Open: Table 1's friction in the arms' joints reaches the fingertip palms as
-// unplanned torsion and roll (JvrcPalmTorsionIsTheWristYawFriction; docs/control.md "what turns
-// the palms") and freezes the wrist in the hands' swings (JvrcWristsStickInTheHandsSwings); with
-// the arms' friction off it falls at 20.9 s (a late palm touchdown; the frictionless wrist spins).
-// With JVRC-1's reflected rotor inertia (`--set armature.enabled=true --set
-// plant.solver_iterations=50`, JvrcWithItsRotorInertia... below) it falls at 18.9 s, in the second
-// cycle's RH touchdown (the left knee at its rating, the swings ending 5.8-6.9 cm off).
+// passes), on the 0.90 m plates (at 0.80 m the four-contact chain nearly locks the CoM's forward
+// lean, docs/control.md "the closed chain's CoM mobility") with JVRC-1's rotor inertia and the
+// prioritised solve (jvrc1/multi_contact_walk_high_rotors.yaml; docs/control.md, "JVRC-1 on the
+// 45° plates (session 8)"). With the robot config's sensing, seed 1 meets every criterion but
+// one: the palms creep 1.2-1.5 cm down their plates and the left sole lands 1.0 cm from where its
+// support began (criterion 1 cm; JvrcWithItsRotorsAndThePrioritisedSolveFinishesTheWalk below);
+// seed 2's worst palm hold is 0.054 off its sigma_z, seed 4 falls at 31.8 s. History: the session-6
+// scenario (jvrc1/multi_contact_walk_high.yaml, bounded_slack rows) falls at 24.7 s on the ideal
+// plant, 18.9 s with the rotors (the palm carrying 0.30 alone turns about the plate normal and
+// slides off).
 TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
-  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk_high.yaml", "jvrc1_multi_contact");
+  const ScenarioRun run =
+      runScenario("jvrc1/multi_contact_walk_high_rotors.yaml", "jvrc1_multi_contact");
   expectTheWalkSucceeds(run, "jvrc1.yaml");
+}
+
+// The walk above, seed 1, what holds of issue 11.1's criteria (docs/control.md, "JVRC-1 on the
+// 45° plates (session 8)"): JVRC-1 with its rotor inertia and the prioritised solve walks the
+// three cycles on the 45° plates with the robot config's sensing, the plan finishes, the final CoM
+// is 1.8 cm from the plan, each palm's measured sigma_z is within 0.038 of the plan's in every
+// quadruple hold, no measurement-check trip, the joints stay <= 0.22 of their speed limits, and no
+// palm turns about its plate normal by more than 0.1 rad (2.3-2.5 rad with the bounded_slack
+// rows). What fails (open): the contacts' slip, criterion 1 cm: the palms creep 11.7 / 14.8 mm
+// down their plates, the left sole moves 10.4 mm (it is ramped in 2 cm above the floor: the LF
+// swing ends short of its target at the leg's reach).
+TEST(MultiContactWalkSlow, JvrcWithItsRotorsAndThePrioritisedSolveFinishesTheWalk) {
+  const ScenarioRun run =
+      runScenario("jvrc1/multi_contact_walk_high_rotors.yaml", "jvrc1_multi_contact_rotors");
+  ASSERT_EQ(run.exit_code, 0) << run.output;  // no fall, the plan finishes, final CoM <= 3 cm
+  EXPECT_FALSE(run.summary["fell"].get<bool>());
+  EXPECT_LE(run.metric("plan_time_left"), 0.05);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);  // 1.8 cm
+  EXPECT_EQ(run.metric("measurement_rejections"), 0.0);
+  EXPECT_EQ(run.metric("qp_failures"), 0.0);
+  const RunLog log = run.log();
+  const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
+  EXPECT_GE(m.holds, 12);
+  EXPECT_LE(m.figures.worst_palm_error, 0.045);  // 0.038 (criterion 0.05)
+  EXPECT_LE(m.figures.worst_speed_ratio, 0.3);   // 0.22
+  // The palms stay put about their normals: each palm's rotation about its own normal since t = 0
+  // (every placement has the plan's orientation), from its true roll, pitch and yaw.
+  double worst_turn = 0.0;
+  for (const std::string palm : {"left_palm", "right_palm"}) {
+    auto rotation = [&](std::size_t k) {
+      return Eigen::Matrix3d(
+          Eigen::AngleAxisd(log["true_" + palm + "_yaw"][k], Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(log["true_" + palm + "_pitch"][k], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(log["true_" + palm + "_roll"][k], Eigen::Vector3d::UnitX()));
+    };
+    const Eigen::Matrix3d start = rotation(0);
+    for (std::size_t k = 0; k < log.rows(); ++k) {
+      if (log[palm + "_enabled"][k] < 0.5 || log[palm + "_activation"][k] < 0.999) continue;
+      const Eigen::Matrix3d r = start.transpose() * rotation(k);
+      worst_turn = std::max(worst_turn, std::abs(std::atan2(r(1, 0), r(0, 0))));
+    }
+  }
+  EXPECT_LT(worst_turn, 0.12);  // 0.096 rad (2.3-2.5 rad with the bounded_slack rows)
+  // Open: the slips (criterion 1 cm), asserted near their values so that a change shows.
+  EXPECT_GT(m.slip.at("left_palm"), 0.01);
+  EXPECT_LE(m.figures.worst_slip, 0.018);  // 14.8 mm (the left palm)
+  std::printf("final CoM %.4f m, worst palm %.4f, speed %.3f, palms turn <= %.3f rad, slips: ",
+              run.metric("final_com_error_xy"), m.figures.worst_palm_error,
+              m.figures.worst_speed_ratio, worst_turn);
+  for (const auto& [contact, slip] : m.slip) std::printf("%s %.4f ", contact.c_str(), slip);
+  std::printf("\n");
 }
 
 // JVRC-1's drives' reflected rotor inertia (the robot config's `armature:`, AIST's values; off by
