@@ -150,7 +150,10 @@ WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& rob
     EXPECT_LE(std::abs(h.error), 0.05) << h.palm << " in the hold from t = " << h.start << " s";
   EXPECT_GE(m.holds, 12);  // 3 cycles × 4 moves (and the start and stop holds)
   for (const auto& [contact, slip] : m.slip) EXPECT_LE(slip, 0.01) << contact << " slips";
-  return m.figures;
+  const WalkFigures& f = m.figures;
+  std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
+              f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
+  return f;
 }
 
 /// One hold of the plan clock (rate 0, section 5.1's late touchdown): when, for how long, the
@@ -220,8 +223,6 @@ int palmTimeouts(const std::vector<ClockHold>& holds, double max_shift) {
 TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   const ScenarioRun run = runScenario(kWalk, "multi_contact_walk");
   const WalkFigures f = expectTheWalkSucceeds(run);
-  std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
-              f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
   // The README's figures (measured 1.37 cm, 0.018, 0.42, 3.3 mm), near their values.
   EXPECT_LE(f.final_com_error, 0.016);
   EXPECT_LE(f.worst_palm_error, 0.022);
@@ -329,8 +330,6 @@ TEST(MultiContactWalkSlow, SurvivesWaistPushesMidWalk) {
 TEST(MultiContactWalkSlow, ReachesThePlatesFromTheWalkingPostureAndWalks) {
   const ScenarioRun run = runScenario(kReachWalk, "multi_contact_reach");
   const WalkFigures f = expectTheWalkSucceeds(run);
-  std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
-              f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
   EXPECT_LE(f.final_com_error, 0.007);
   EXPECT_LE(f.worst_palm_error, 0.03);
   EXPECT_LE(f.worst_speed_ratio, 0.7);
