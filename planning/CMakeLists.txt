@@ -12,6 +12,7 @@ mcid_add_module(planning
     src/com_trajectory_optimizer.cpp
     src/swing_trajectory.cpp
     src/plan_clock.cpp
+    src/support_region.cpp
     src/centroidal_replanner.cpp
     src/hold_plan.cpp
     src/stance_posture.cpp

@@ -7,6 +7,11 @@
 
 namespace mcid {
 
+namespace {
+/// cos 45°: a contact whose normal is within 45° of the vertical counts as support.
+constexpr double kHorizontalNormal = 0.7071067811865476;
+}  // namespace
+
 PlanFollower::PlanFollower(ContactPlan plan,
                            CentroidalReference centroidal,
                            const ContactSet& contacts,
@@ -26,6 +31,16 @@ PlanFollower::PlanFollower(ContactPlan plan,
     MCID_THROW_UNLESS(k >= 0, InputError, "plan follower: contact '", contacts.description(c).name,
                       "' is not in plan '", plan_.name, "'");
     plan_index_.push_back(k);
+  }
+  // The support region of a phase: its horizontal contacts' polygons (normal within 45° of up).
+  for (const ContactPhase& ph : plan_.phases) {
+    int points = 0;
+    for (const PhaseContact& pc : ph.contacts)
+      if (pc.R_WS(2, 2) >= kHorizontalNormal)
+        points += static_cast<int>(plan_.contacts[pc.contact].vertices.size());
+    MCID_THROW_UNLESS(points <= SupportRegion::kCapacity, InputError, "plan follower: plan '",
+                      plan_.name, "' has a phase with ", points,
+                      " support-polygon vertices (at most ", SupportRegion::kCapacity, ")");
   }
   in_contact_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(
       static_cast<Eigen::Index>(plan_.contacts.size()), false);
@@ -84,9 +99,25 @@ void PlanFollower::update(double dt, const ContactSet& contacts) {
   reference_.rate = clock_.rate();
   sample();
   if (replanner_.settings().enabled)
-    replanner_.update(dt, reference_.plan_centroidal, reference_.rate, reference_.centroidal);
+    replanner_.update(dt, reference_.plan_centroidal, reference_.rate, reference_.centroidal,
+                      &reference_.support);
   else
     reference_.centroidal = reference_.plan_centroidal;
+}
+
+void PlanFollower::sampleSupport() {
+  // The contacts that bear load at the clock's time: ramped in (a landing the clock holds for is
+  // in the phase at activation 0, its foot still in the air) and horizontal.
+  SupportRegion& region = reference_.support;
+  region.clear();
+  for (std::size_t c = 0; c < reference_.contacts.size(); ++c) {
+    const ContactReference& ref = reference_.contacts[c];
+    const Eigen::Matrix3d& R = ref.target.pose.rotation;
+    if (!ref.enabled || ref.activation <= 0.0 || R(2, 2) < kHorizontalNormal) continue;
+    for (const Eigen::Vector2d& v : plan_.contacts[plan_index_[c]].vertices)
+      region.add((ref.target.pose.translation + R.leftCols<2>() * v).head<2>());
+  }
+  region.makeHull();
 }
 
 void PlanFollower::sample() {
@@ -155,6 +186,7 @@ void PlanFollower::sample() {
     }
   }
   if (yaw_x * yaw_x + yaw_y * yaw_y > 1e-12) reference_.base_yaw = std::atan2(yaw_y, yaw_x);
+  if (replanner_.settings().enabled && replanner_.settings().support_bound) sampleSupport();
 }
 
 }  // namespace mcid

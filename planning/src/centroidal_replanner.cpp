@@ -21,6 +21,9 @@ CentroidalReplanner::CentroidalReplanner(const CentroidalReplanSettings& setting
   MCID_THROW_UNLESS(settings.height_bandwidth > 0.0, InputError,
                     "centroidal re-plan: height_bandwidth must be > 0 1/s, got ",
                     settings.height_bandwidth);
+  MCID_THROW_UNLESS(settings.support_margin >= 0.0, InputError,
+                    "centroidal re-plan: support_margin must be >= 0 m, got ",
+                    settings.support_margin);
 }
 
 void CentroidalReplanner::reset(const CentroidalState& plan) {
@@ -34,18 +37,26 @@ void CentroidalReplanner::reset(const CentroidalState& plan) {
 void CentroidalReplanner::update(double dt,
                                  const CentroidalState& plan,
                                  double rate,
-                                 CentroidalState& out) {
+                                 CentroidalState& out,
+                                 const SupportRegion* support) {
   out = plan;
   const double smoothing = 1.0 - std::exp(-dt / settings_.zmp_smoothing_time);
   const double shift_limit = settings_.max_zmp_shift;
+  // The ZMP that makes the plan an exact pendulum (ξ̇ = ω (ξ − p)), and δ's target: steer the
+  // DCM to the plan's at the clock's time.
+  const Eigen::Vector2d plan_zmp = plan.dcm - plan.dcm_velocity.cwiseQuotient(plan.omega);
+  Eigen::Vector2d shift_target;
+  for (int a = 0; a < 2; ++a) {
+    const double gain = 1.0 + 1.0 / (plan.omega[a] * settings_.dcm_time_constant);
+    shift_target[a] = std::clamp(gain * (dcm_[a] - plan.dcm[a]), -shift_limit, shift_limit);
+  }
+  // Within the support: cut δ back along its direction (p itself stays where the plan puts it).
+  if (settings_.support_bound && support != nullptr)
+    shift_target *= support->reach(plan_zmp, shift_target, settings_.support_margin);
   for (int a = 0; a < 2; ++a) {
     const double w = plan.omega[a];
-    // Steer the DCM to the plan's at the clock's time.
-    const double gain = 1.0 + 1.0 / (w * settings_.dcm_time_constant);
-    const double target = std::clamp(gain * (dcm_[a] - plan.dcm[a]), -shift_limit, shift_limit);
-    zmp_shift_[a] += smoothing * (target - zmp_shift_[a]);
-    // The ZMP that makes the plan an exact pendulum (ξ̇ = ω (ξ − p)), shifted by δ.
-    const double zmp = plan.dcm[a] - plan.dcm_velocity[a] / w + zmp_shift_[a];
+    zmp_shift_[a] += smoothing * (shift_target[a] - zmp_shift_[a]);
+    const double zmp = plan_zmp[a] + zmp_shift_[a];
     // Exact step with the ZMP held over the tick: ξ − p grows as e^{ωt}, c follows ξ.
     const double e = std::exp(w * dt);
     const double dcm0 = dcm_[a] - zmp, com0 = com_[a] - zmp;

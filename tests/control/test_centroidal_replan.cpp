@@ -27,6 +27,7 @@ constexpr double kDt = 1e-3;
 struct Tick {
   double wall = 0.0, plan_time = 0.0, rate = 1.0;
   CentroidalState ref, plan;
+  SupportRegion support;  ///< the phase's (with the support bound on)
 };
 
 class CentroidalReplanTest : public WalkPlanTest {
@@ -35,9 +36,15 @@ class CentroidalReplanTest : public WalkPlanTest {
   /// swings it from 2.0 to 2.7 s of plan time) by `right_touch(wall, on_time)`.
   template <class Touch>
   std::vector<Tick> run(bool replan, double seconds, Touch right_touch) const {
-    ContactSet c = contacts();
     CentroidalReplanSettings settings;
     settings.enabled = replan;
+    return run(settings, seconds, right_touch);
+  }
+  template <class Touch>
+  std::vector<Tick> run(const CentroidalReplanSettings& settings,
+                        double seconds,
+                        Touch right_touch) const {
+    ContactSet c = contacts();
     PlanFollower f(*plan_, *centroidal_, c, 0.05, {0.2, 0.1}, settings);
     std::vector<Tick> ticks;
     double wall = 0.0;
@@ -50,8 +57,8 @@ class CentroidalReplanTest : public WalkPlanTest {
       c.state(1).force_sensor_in_contact = right_touch(wall, right_planned);
       f.update(kDt, c);
       wall += kDt;
-      ticks.push_back({wall, f.reference().plan_time, f.reference().rate, f.reference().centroidal,
-                       f.reference().plan_centroidal});
+      const MotionReference& r = f.reference();
+      ticks.push_back({wall, r.plan_time, r.rate, r.centroidal, r.plan_centroidal, r.support});
     }
     return ticks;
   }
@@ -173,6 +180,42 @@ TEST_F(CentroidalReplanTest, ALateTouchdownKeepsTheReferenceConsistentAndRejoins
   EXPECT_GT(c.velocity, 0.1);
 }
 
+// With the support bound the same 0.15 s hold keeps the reference's ZMP in the stance sole
+// (shrunk by the margin), where the constant bound alone lets it leave the sole; the reference
+// stays consistent and rejoins the plan, and on time it is still the plan.
+TEST_F(CentroidalReplanTest, WithTheSupportBoundTheZmpStaysInTheStanceSoleThroughAHold) {
+  const auto late = [](double wall, bool on_time) {
+    return on_time && (wall < 2.0 || wall >= 2.85);
+  };
+  CentroidalReplanSettings settings;
+  settings.enabled = true;
+  settings.support_bound = true;
+  const std::vector<Tick> bounded = run(settings, 5.0, late);
+  const std::vector<Tick> constant = run(true, 5.0, late);
+  const std::size_t hold = firstTick(bounded, [](const Tick& t) { return t.rate == 0.0; });
+  const std::size_t resume =
+      firstTick(bounded, [](const Tick& t) { return t.wall > 2.75 && t.rate > 0.0; });
+  ASSERT_LT(hold, bounded.size());
+  ASSERT_LT(resume, bounded.size());
+  double bounded_out = -1.0, constant_out = -1.0;
+  for (std::size_t k = hold; k < resume; ++k) {
+    const SupportRegion& sole = bounded[k].support;
+    ASSERT_EQ(sole.size(), 4);  // the left sole alone: single support
+    bounded_out = std::max(bounded_out, sole.signedDistance(bounded[k].ref.zmp));
+    constant_out = std::max(constant_out, sole.signedDistance(constant[k].ref.zmp));
+  }
+  EXPECT_LE(bounded_out, -settings.support_margin + 1e-9);
+  EXPECT_GT(constant_out, 0.0) << "the constant bound alone kept the ZMP in the sole";
+  expectConsistent(consistency(bounded, 0, bounded.size()));
+  // The bounded return is slower (its DCM ran further during the hold): 2 s instead of 1.5.
+  const auto [com, dcm] = distanceToPlan(bounded, resume + 2000, bounded.size());
+  EXPECT_LE(com, 3e-3);
+  EXPECT_LE(dcm, 3e-3);
+  const auto on_plan = [](double, bool on_time) { return on_time; };
+  const std::vector<Tick> on_time = run(settings, 4.0, on_plan);
+  EXPECT_LE(distanceToPlan(on_time, 0, on_time.size()).second, 1e-3);
+}
+
 // The right foot touches at 2.6 s, 0.1 s before its planned landing: the clock catches up the
 // 0.1 s at rate 2 over the next 0.1 s.
 TEST_F(CentroidalReplanTest, AnEarlyTouchdownKeepsTheReferenceConsistentAndRejoinsThePlan) {
@@ -200,11 +243,13 @@ TEST_F(CentroidalReplanTest, AnEarlyTouchdownKeepsTheReferenceConsistentAndRejoi
 }
 
 // The re-plan runs in the tick: through a late and an early touchdown the follower's update
-// with it allocates nothing (fixed-size state; test_tick_no_alloc covers the controller).
+// with it and its support bound allocates nothing (fixed-size state; test_tick_no_alloc covers the
+// controller).
 TEST_F(CentroidalReplanTest, TheRePlanAllocatesNothingPerTick) {
   ContactSet c = contacts();
   CentroidalReplanSettings settings;
   settings.enabled = true;
+  settings.support_bound = true;  // the support region is built every tick too
   PlanFollower f(*plan_, *centroidal_, c, 0.05, {0.2, 0.1}, settings);
   double wall = 0.0;
   std::size_t allocations = 0;

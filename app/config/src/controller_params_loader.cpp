@@ -333,7 +333,7 @@ ControllerParams readControllerParams(const YamlNode& root) {
     if (t.has("centroidal_replan")) {
       const YamlNode r = t["centroidal_replan"];
       r.allowOnly({"enabled", "dcm_time_constant", "max_zmp_shift", "zmp_smoothing_time",
-                   "height_bandwidth"});
+                   "height_bandwidth", "support_bound", "support_margin"});
       CentroidalReplanSettings& c = p.transitions.centroidal_replan;
       c.enabled = r.getBool("enabled", c.enabled);
       c.dcm_time_constant = r.getDouble("dcm_time_constant", c.dcm_time_constant);
@@ -344,6 +344,9 @@ ControllerParams readControllerParams(const YamlNode& root) {
       if (!(c.zmp_smoothing_time > 0.0)) r["zmp_smoothing_time"].fail("must be > 0 s");
       c.height_bandwidth = r.getDouble("height_bandwidth", c.height_bandwidth);
       if (!(c.height_bandwidth > 0.0)) r["height_bandwidth"].fail("must be > 0 1/s");
+      c.support_bound = r.getBool("support_bound", c.support_bound);
+      c.support_margin = r.getDouble("support_margin", c.support_margin);
+      if (!(c.support_margin >= 0.0)) r["support_margin"].fail("must be >= 0 m");
     }
   }
   if (root.has("safety")) {

@@ -37,6 +37,9 @@ struct MotionReference {
   std::vector<ContactReference> contacts;  ///< ContactSet order
   double base_yaw = 0.0;                   ///< desired base yaw (ZYX)
   double rate = 1.0;                       ///< dτ/dt of the plan clock
+  /// The support region (the ramped-in horizontal contacts' hull, world xy) when the re-plan bounds
+  /// its ZMP by it (CentroidalReplanSettings::support_bound); empty otherwise.
+  SupportRegion support;
 };
 
 class PlanFollower {
@@ -69,6 +72,7 @@ class PlanFollower {
 
  private:
   void sample();
+  void sampleSupport();
 
   ContactPlan plan_;
   CentroidalReference centroidal_;

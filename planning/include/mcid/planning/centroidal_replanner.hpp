@@ -22,11 +22,16 @@
 // ċ, c̈, ξ and ξ̇ are continuous and consistent with each other for any rate. The height, which no
 // pendulum constrains, follows the time-warped plan (c_z(τ), r ċ_z, r² c̈_z) through a critically
 // damped third-order filter: position, velocity and acceleration continuous across rate steps.
+// With `support_bound`, δ's target is also cut back along its direction until u lies in the
+// support region at the clock's time (shrunk by `support_margin`): the stance sole in single
+// support, the hull of the soles in double support. A constant bound alone lets u leave the sole
+// after a hold (docs/control.md, "The entrance walk: δ at its bound after every hold").
 // Fixed-size state, allocation-free, a few exponentials per tick.
 
 #include <Eigen/Core>
 
 #include "mcid/planning/centroidal_reference.hpp"
+#include "mcid/planning/support_region.hpp"
 
 namespace mcid {
 
@@ -37,6 +42,9 @@ struct CentroidalReplanSettings {
   double max_zmp_shift = 0.10;       ///< m: bound on each component of δ
   double zmp_smoothing_time = 0.02;  ///< s: first-order filter of δ (keeps c̈ continuous)
   double height_bandwidth = 30.0;    ///< 1/s: triple pole of the height filter
+  /// Keep u = p + δ's target inside the support region given to update() (shrunk by the margin).
+  bool support_bound = false;
+  double support_margin = 0.01;  ///< m: inward margin of the support bound
 };
 
 class CentroidalReplanner {
@@ -48,8 +56,13 @@ class CentroidalReplanner {
   void reset(const CentroidalState& plan);
   /// One tick of dt s of wall time: `plan` is the plan sampled at the clock's new plan time
   /// (plan-time derivatives), `rate` the clock's dτ/dt over the tick. Writes the re-planned
-  /// reference (wall-time derivatives) into `out`. Allocation-free.
-  void update(double dt, const CentroidalState& plan, double rate, CentroidalState& out);
+  /// reference (wall-time derivatives) into `out`. With `support_bound`, `support` (the support
+  /// region at the clock's plan time; null or empty: none) bounds the ZMP. Allocation-free.
+  void update(double dt,
+              const CentroidalState& plan,
+              double rate,
+              CentroidalState& out,
+              const SupportRegion* support = nullptr);
 
   const CentroidalReplanSettings& settings() const { return settings_; }
   /// δ, the current ZMP shift that steers the reference to the plan (m).
