@@ -5,6 +5,9 @@
 // TALOS's; JVRC-1's robot configuration now carries realistic sensing, 1 tick of latency and
 // model error as TALOS's does, and the last tests hold what that gives (docs/your_robot.md,
 // "Realistic sensing on JVRC-1").
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <set>
 #include <string>
 #include <utility>
@@ -55,6 +58,54 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsToThePlannedCoM) {
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
+}
+
+/// The plan clock's catch-ups of a run (rate rising above 1: a touchdown before its plan) with
+/// the landing sole's height then (the higher sole frame, m), and the largest |ĉ − c| (xy, m)
+/// before `until` s.
+static std::pair<std::vector<double>, double> earlyTouchdowns(const ScenarioRun& run,
+                                                              double until) {
+  const RunLog log = run.log();
+  const auto& t = log["time"];
+  const auto& rate = log["plan_clock_rate"];
+  std::vector<double> heights;
+  double estimate = 0.0;
+  for (std::size_t k = 1; k < log.rows() && t[k] < until; ++k) {
+    if (rate[k] > 1.0 + 1e-6 && rate[k - 1] <= 1.0 + 1e-6)
+      heights.push_back(std::max(log["true_left_sole_z"][k], log["true_right_sole_z"][k]));
+    estimate = std::max(estimate, std::hypot(log["com_est_x"][k] - log["true_com_x"][k],
+                                             log["com_est_y"][k] - log["true_com_y"][k]));
+  }
+  for (const double h : heights)
+    std::printf("catch-up with the landing sole %.1f cm up\n", 100 * h);
+  std::printf("largest |estimated - true CoM| %.2f cm\n", 100 * estimate);
+  return {heights, estimate};
+}
+
+// Issue 10.5, why JVRC-1's presets keep the plan-time reference (docs/control.md, "JVRC-1's
+// walk under the re-plan"). Ideal plant. With the plan-time reference every landing is late (11
+// holds, no catch-up) and the estimate stays within 0.3 cm of the true CoM. With the re-plan the
+// pendulum runs on through the holds (its DCM up to 9 cm ahead of the plan's) and three swing feet
+// strike early, their sole frames still 2.2-3.2 cm up (a heel or an edge), bounce off (0 N), and
+// the clock catches up at 1.6-3x; the estimate, anchored at those touchdowns, moves 2.5 cm off
+// (2.3 cm at the one at 9.8 s), and the walk falls at 11.6 s with the DCM beyond JVRC-1's
+// 8 cm-wide sole.
+TEST(Jvrc1ScenariosSlow, WithTheReplanTheFeetStrikeEarlyAndTheEstimateMovesOff) {
+  const ScenarioRun plan_time =
+      runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_plan_time", kIdealPlant);
+  ASSERT_FALSE(plan_time.summary.is_null()) << plan_time.output;
+  const auto [plan_heights, plan_estimate] = earlyTouchdowns(plan_time, 10.9);
+  EXPECT_TRUE(plan_heights.empty());
+  EXPECT_LE(plan_estimate, 0.005);
+
+  const ScenarioRun replanned = runScenario(
+      "jvrc1/flat_walk.yaml", "jvrc1_flat_walk_replan",
+      "--set controller.params.transitions.centroidal_replan.enabled=true " + kIdealPlant);
+  ASSERT_FALSE(replanned.summary.is_null()) << replanned.output;
+  EXPECT_EQ(replanned.summary["fell"], true);
+  const auto [heights, estimate] = earlyTouchdowns(replanned, 10.9);
+  EXPECT_GE(std::count_if(heights.begin(), heights.end(), [](double h) { return h >= 0.02; }), 2);
+  EXPECT_GE(estimate, 0.02);
 }
 
 TEST(Jvrc1ScenariosSlow, HoldsTheQuadrupleSupportStanceWithThePalmsOnThePlates) {

@@ -268,45 +268,101 @@ TEST(WbcBulletSlow, WithTheReplanAndPlannedAnchorsTheEstimateDriftsAhead) {
   EXPECT_GE(run.metric("final_com_error_xy"), 0.014);
 }
 
-// Issue 10.5, why the entrance walk keeps the plan-time reference (docs/control.md, "The entrance
-// walk: δ at its bound after every hold"): with the re-plan its clock holds at nearly every
-// landing, and after each hold the re-plan's ZMP shift δ, steering the pendulum's DCM back to the
-// frozen plan's, runs into its constant 0.10 m bound on both axes (|p + δ − ZMP_plan| 0.144 m) and
-// puts the reference's ZMP outside the stance sole in single support. Measured at 0° of initial
-// yaw (a run that finishes; 4 of the 6 yaws fall): δ beyond 5 cm for 5.1 s of the walk, the
-// reference's ZMP outside the sole for 0.17 s; the flat walk with the re-plan 0.09 s and never.
-TEST(WbcBulletSlow, OnTheEntranceTheReplansZmpShiftLeavesTheStanceSole) {
-  const ScenarioRun run =
-      runScenario("entrance_walk.yaml", "entrance_replan",
-                  "--set controller.params.transitions.centroidal_replan.enabled=true"
-                  " --set controller.params.qp.time_limit_fraction=0");
-  ASSERT_FALSE(run.summary.is_null()) << run.output;
+/// What parts the entrance walk's references (docs/control.md, "The entrance walk under the
+/// re-plan"), from a run's log: when an upper arm first meets a post, in which plan phase; how far
+/// the first left landing after it lands inward of its plan (y, 0.2 s after the landing phase
+/// starts); how long, and by how much, the reference's ZMP lies outside the loaded sole in single
+/// support (a sole loaded: activation 1, the other 0, so a landing the clock holds for counts);
+/// how far the reference's DCM runs ahead of the plan's at the clock's time (x).
+struct EntranceMeasures {
+  double hit_time = 0.0, left_landing_error = 0.0, outside = 0.0, max_outside = -1.0, lead = 0.0;
+  int hit_phase = -1;
+};
+
+static EntranceMeasures entranceMeasures(const ScenarioRun& run) {
+  EntranceMeasures m;
+  m.hit_time = 1e9;
+  for (const auto& contact : run.summary["unexpected_contacts"]) {
+    const std::string obstacles = contact["obstacles"].dump();
+    if (obstacles.find("entrance_post") != std::string::npos)
+      m.hit_time = std::min(m.hit_time, contact["first_time"].get<double>());
+  }
   const RunLog log = run.log();
   const auto& t = log["time"];
-  double max_shift = 0.0, shifted = 0.0, outside = 0.0;
-  int holds = 0;
+  double landing = -1.0;
   for (std::size_t k = 1; k < log.rows(); ++k) {
     const double dt = t[k] - t[k - 1];
-    const double shift = std::hypot(log["zmp_des_x"][k] - log["zmp_plan_x"][k],
-                                    log["zmp_des_y"][k] - log["zmp_plan_y"][k]);
-    max_shift = std::max(max_shift, shift);
-    if (shift > 0.05) shifted += dt;
-    if (log["plan_clock_rate"][k] <= 1e-9 && log["plan_clock_rate"][k - 1] > 1e-9) ++holds;
-    const bool left = log["left_sole_enabled"][k] > 0.5, right = log["right_sole_enabled"][k] > 0.5;
-    if (left == right) continue;
-    const std::string sole = left ? "left_sole" : "right_sole";
-    if (log[sole + "_activation"][k] < 0.99) continue;
+    if (m.hit_phase < 0 && t[k] >= m.hit_time) m.hit_phase = static_cast<int>(log["plan_phase"][k]);
+    if (landing < 0.0 && t[k] > m.hit_time && log["left_sole_enabled"][k] > 0.5 &&
+        log["left_sole_enabled"][k - 1] < 0.5)
+      landing = t[k];
+    if (landing > 0.0 && m.left_landing_error == 0.0 && t[k] >= landing + 0.2)
+      m.left_landing_error = log["true_left_sole_y"][k] - log["left_sole_pos_des_y"][k];
+    m.lead = std::max(m.lead, log["dcm_des_x"][k] - log["dcm_plan_x"][k]);
+    const double left = log["left_sole_activation"][k], right = log["right_sole_activation"][k];
+    const bool left_alone = left >= 0.99 && right <= 0.0,
+               right_alone = right >= 0.99 && left <= 0.0;
+    if (!left_alone && !right_alone) continue;
+    const std::string sole = left_alone ? "left_sole" : "right_sole";
     // The sole's 0.20 × 0.10 m polygon, axis-aligned at the walk's small yaw.
-    if (std::abs(log["zmp_des_x"][k] - log[sole + "_pos_des_x"][k]) > 0.10 ||
-        std::abs(log["zmp_des_y"][k] - log[sole + "_pos_des_y"][k]) > 0.05)
-      outside += dt;
+    const double out = std::max(std::abs(log["zmp_des_x"][k] - log[sole + "_pos_des_x"][k]) - 0.10,
+                                std::abs(log["zmp_des_y"][k] - log[sole + "_pos_des_y"][k]) - 0.05);
+    m.max_outside = std::max(m.max_outside, out);
+    if (out > 0.0) m.outside += dt;
   }
-  std::printf("holds %d, max |zmp_des - zmp_plan| %.3f m, beyond 5 cm %.2f s, outside %.3f s\n",
-              holds, max_shift, shifted, outside);
-  EXPECT_GE(holds, 8);
-  EXPECT_GE(max_shift, 0.14);
-  EXPECT_GE(shifted, 3.5);
-  EXPECT_GE(outside, 0.1);
+  std::printf(
+      "post hit %.2f s in plan phase %d, next left landing %+.1f cm, reference ZMP outside "
+      "the loaded sole %.2f s (max %.1f cm), DCM lead %.1f cm\n",
+      m.hit_time, m.hit_phase, 100 * m.left_landing_error, m.outside, 100 * m.max_outside,
+      100 * m.lead);
+  return m;
+}
+
+// Issue 10.5, why the entrance walk keeps the plan-time reference (docs/control.md, "The entrance
+// walk under the re-plan"; 17 initial yaws: 15 finish with the plan-time reference, 6 with the
+// re-plan, 0 with the re-plan bounded by the support). After each hold (the clock holds at nearly
+// every landing on the tiles) the re-plan's pendulum has run on: its DCM leads the plan's by up
+// to 9 cm (x), and δ, steering it back, puts the reference's ZMP up to 4.4 cm outside the
+// loaded sole (0.63 s of the walk, much of it while the clock holds). So the re-planned walk
+// reaches the right post a step earlier in the plan: at the end of the double support before the
+// left swing (phase 15) rather than mid-swing (16); the push comes through the whole left swing,
+// the QP buys the CoM task's acceleration with the swing leg, and the left foot lands 3.5 cm inward
+// of its plan (1.2 cm with the plan-time reference), which the falls follow (12.4-12.9 s). Bounding
+// the ZMP by the support region instead keeps it realisable but lets the reference's DCM run off
+// during each hold: the body meets the left post at 9.0 s and the walk falls at 10.3 s. Yaw 0, no
+// QP budget.
+TEST(WbcBulletSlow, OnTheEntranceTheReplanMeetsThePostAStepEarlyAndTheNextLandingGoesInward) {
+  const std::string no_budget = " --set controller.params.qp.time_limit_fraction=0";
+  const std::string replan = "--set controller.params.transitions.centroidal_replan.enabled=true";
+  const ScenarioRun plan_time = runScenario("entrance_walk.yaml", "entrance_plan_time", no_budget);
+  ASSERT_FALSE(plan_time.summary.is_null()) << plan_time.output;
+  EXPECT_EQ(plan_time.exit_code, 0) << plan_time.output;
+  const EntranceMeasures p = entranceMeasures(plan_time);
+  EXPECT_EQ(p.hit_phase, 16);
+  EXPECT_GE(p.left_landing_error, -0.02);
+  EXPECT_LE(p.max_outside, 0.0);
+  EXPECT_LE(p.lead, 1e-6);
+
+  const ScenarioRun replanned =
+      runScenario("entrance_walk.yaml", "entrance_replan", replan + no_budget);
+  ASSERT_FALSE(replanned.summary.is_null()) << replanned.output;
+  const EntranceMeasures r = entranceMeasures(replanned);
+  EXPECT_EQ(r.hit_phase, 15);
+  EXPECT_LE(r.left_landing_error, -0.03);
+  EXPECT_GE(r.outside, 0.5);
+  EXPECT_GE(r.max_outside, 0.03);
+  EXPECT_GE(r.lead, 0.07);
+
+  const ScenarioRun bounded = runScenario(
+      "entrance_walk.yaml", "entrance_replan_support",
+      replan + " --set controller.params.transitions.centroidal_replan.support_bound=true" +
+          no_budget);
+  ASSERT_FALSE(bounded.summary.is_null()) << bounded.output;
+  const EntranceMeasures b = entranceMeasures(bounded);
+  EXPECT_LE(b.max_outside, 0.0);
+  EXPECT_LE(b.hit_time, 9.2);
+  EXPECT_EQ(bounded.summary["fell"], true);
+  EXPECT_LE(bounded.summary["fall_time"].get<double>(), 10.6);
 }
 
 // Issue 10.9: eqs. 27-29 as written (u_c scaled alone) let the velocity error wind on behind the
