@@ -19,11 +19,12 @@ controller:
     # falls at 10.5 s (docs/control.md, "The entrance walk").
     estimator: {yaw: gyro}
     # The plan-time centroidal reference, not the preset's re-plan (issue 10.5, docs/control.md
-    # "The centroidal reference under the plan clock"): with the re-plan 2-4 of the 6 runs with
-    # 0-0.01 deg of initial yaw fall at 12.5-13.1 s (with or without the flat walk's swing-foot
-    # fix and the uneven walk's descending late landings): after the post hits the lateral DCM
-    # error swings with growing amplitude over the next two steps, the ZMP modification at its
-    # bound. With the plan-time reference 6 of 6 finish. Open.
+    # "The entrance walk under the re-plan"): over 17 initial yaws (0-0.05 deg) 15 finish with it,
+    # 7 with the re-plan: the re-planned pendulum runs on through the holds (the clock holds at
+    # nearly every landing on the tiles), the body meets the right post a plan phase earlier (the
+    # double support before the left swing, not mid-swing), and the left foot lands 3.5 cm
+    # inward, which the falls follow. Bounded by the support region the re-plan does worse (0 of
+    # 17). Open.
     transitions: {centroidal_replan: {enabled: false}}
     # The paper's self-collision constraint (section 3.3.4) for the pairs these walks bring close:
     # an arm pushed in by a guardrail or a post must not hit the torso or a leg.

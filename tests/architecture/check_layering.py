@@ -46,6 +46,7 @@ PLANNING_REFERENCE_TYPES = {
     "centroidal_replanner.hpp",  # the per-tick CoM/DCM reference under the plan clock (10.5)
     "swing_trajectory.hpp",  # swing-foot reference sampled by the controller
     "polygon.hpp",  # 2-D polygon geometry
+    "support_region.hpp",  # the per-tick support hull bounding the re-plan's ZMP (10.5)
 }
 PLANNING_OPTIMISERS = {
     "com_trajectory_optimizer.hpp",  # NLopt CoM trajectory (offline)

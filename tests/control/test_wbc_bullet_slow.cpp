@@ -269,23 +269,27 @@ TEST(WbcBulletSlow, WithTheReplanAndPlannedAnchorsTheEstimateDriftsAhead) {
 }
 
 /// What parts the entrance walk's references (docs/control.md, "The entrance walk under the
-/// re-plan"), from a run's log: when an upper arm first meets a post, in which plan phase; how far
-/// the first left landing after it lands inward of its plan (y, 0.2 s after the landing phase
-/// starts); how long, and by how much, the reference's ZMP lies outside the loaded sole in single
-/// support (a sole loaded: activation 1, the other 0, so a landing the clock holds for counts);
-/// how far the reference's DCM runs ahead of the plan's at the clock's time (x).
+/// re-plan"), from a run's log: when a link first meets a post; when one meets the right post, in
+/// which plan phase; how far the first left landing after that lands inward of its plan (y, 0.2 s
+/// after the landing phase starts); how long, and by how much, the reference's ZMP lies outside the
+/// loaded sole in single support (a sole loaded: activation 1, the other 0, so a landing the clock
+/// holds for counts); how far the reference's DCM runs ahead of the plan's at the clock's time (x).
 struct EntranceMeasures {
-  double hit_time = 0.0, left_landing_error = 0.0, outside = 0.0, max_outside = -1.0, lead = 0.0;
+  double first_hit = 0.0, hit_time = 0.0, left_landing_error = 0.0, outside = 0.0;
+  double max_outside = -1.0, lead = 0.0;
   int hit_phase = -1;
 };
 
 static EntranceMeasures entranceMeasures(const ScenarioRun& run) {
   EntranceMeasures m;
-  m.hit_time = 1e9;
+  m.first_hit = m.hit_time = 1e9;
   for (const auto& contact : run.summary["unexpected_contacts"]) {
     const std::string obstacles = contact["obstacles"].dump();
+    const double first = contact["first_time"].get<double>();
     if (obstacles.find("entrance_post") != std::string::npos)
-      m.hit_time = std::min(m.hit_time, contact["first_time"].get<double>());
+      m.first_hit = std::min(m.first_hit, first);
+    if (obstacles.find("entrance_post_right") != std::string::npos)
+      m.hit_time = std::min(m.hit_time, first);
   }
   const RunLog log = run.log();
   const auto& t = log["time"];
@@ -311,27 +315,28 @@ static EntranceMeasures entranceMeasures(const ScenarioRun& run) {
     if (out > 0.0) m.outside += dt;
   }
   std::printf(
-      "post hit %.2f s in plan phase %d, next left landing %+.1f cm, reference ZMP outside "
-      "the loaded sole %.2f s (max %.1f cm), DCM lead %.1f cm\n",
-      m.hit_time, m.hit_phase, 100 * m.left_landing_error, m.outside, 100 * m.max_outside,
-      100 * m.lead);
+      "first post hit %.2f s, right post %.2f s in plan phase %d, next left landing %+.1f cm, "
+      "reference ZMP outside the loaded sole %.2f s (max %.1f cm), DCM lead %.1f cm\n",
+      m.first_hit, m.hit_time, m.hit_phase, 100 * m.left_landing_error, m.outside,
+      100 * m.max_outside, 100 * m.lead);
   return m;
 }
 
 // Issue 10.5, why the entrance walk keeps the plan-time reference (docs/control.md, "The entrance
-// walk under the re-plan"; 17 initial yaws: 15 finish with the plan-time reference, 6 with the
+// walk under the re-plan"; 17 initial yaws: 15 finish with the plan-time reference, 7 with the
 // re-plan, 0 with the re-plan bounded by the support). After each hold (the clock holds at nearly
 // every landing on the tiles) the re-plan's pendulum has run on: its DCM leads the plan's by up
 // to 9 cm (x), and δ, steering it back, puts the reference's ZMP up to 4.4 cm outside the
-// loaded sole (0.63 s of the walk, much of it while the clock holds). So the re-planned walk
-// reaches the right post a step earlier in the plan: at the end of the double support before the
-// left swing (phase 15) rather than mid-swing (16); the push comes through the whole left swing,
-// the QP buys the CoM task's acceleration with the swing leg, and the left foot lands 3.5 cm inward
-// of its plan (1.2 cm with the plan-time reference), which the falls follow (12.4-12.9 s). Bounding
-// the ZMP by the support region instead keeps it realisable but lets the reference's DCM run off
+// loaded sole (0.63 s of the walk, much of it while the clock holds). The body then meets the
+// right post at the same wall time (10.2 s) but a plan phase earlier: at the end of the double
+// support before the left swing (phase 15, 17 of 17 yaws) rather than mid-swing (phase 16, 16 of
+// 17); the push comes through the whole left swing, the QP buys the CoM task's acceleration with
+// the swing leg, and the left foot lands 3.2-3.9 cm inward of its plan (16 of 17; the plan-time
+// reference 0.5-2.1 cm but in its two falls), which the falls follow (12.4-14.2 s). Bounding the
+// ZMP by the support region instead keeps it realisable but lets the reference's DCM run off
 // during each hold: the body meets the left post at 9.0 s and the walk falls at 10.3 s. Yaw 0, no
 // QP budget.
-TEST(WbcBulletSlow, OnTheEntranceTheReplanMeetsThePostAStepEarlyAndTheNextLandingGoesInward) {
+TEST(WbcBulletSlow, OnTheEntranceTheReplanMeetsThePostAPhaseEarlyAndTheNextLandingGoesInward) {
   const std::string no_budget = " --set controller.params.qp.time_limit_fraction=0";
   const std::string replan = "--set controller.params.transitions.centroidal_replan.enabled=true";
   const ScenarioRun plan_time = runScenario("entrance_walk.yaml", "entrance_plan_time", no_budget);
@@ -360,7 +365,7 @@ TEST(WbcBulletSlow, OnTheEntranceTheReplanMeetsThePostAStepEarlyAndTheNextLandin
   ASSERT_FALSE(bounded.summary.is_null()) << bounded.output;
   const EntranceMeasures b = entranceMeasures(bounded);
   EXPECT_LE(b.max_outside, 0.0);
-  EXPECT_LE(b.hit_time, 9.2);
+  EXPECT_LE(b.first_hit, 9.2);
   EXPECT_EQ(bounded.summary["fell"], true);
   EXPECT_LE(bounded.summary["fall_time"].get<double>(), 10.6);
 }
