@@ -5,7 +5,12 @@
 # (config/plans/multi_contact_level.yaml), 0.10 m per move and the CoM 5 cm lower while walking
 # (the soles' reach). The multi-contact preset (Table 2, K = 20 (diag(M) + 0.5), the anti-windup of
 # section 5), Table 1's joint friction, compliant soles and palms, the robot config's noise. It
-# starts from the quadruple-support stance (the plan's first phase, the hands' reach, skipped).
+# starts from the quadruple-support stance (the plan's first phase, the hands' reach, skipped;
+# multi_contact_walk_level_reach.yaml starts from the walking posture). The left palm's target is
+# turned 180 deg about the plate normal (the same rectangle): TALOS's palm frames are not mirror
+# images, and with equal targets the left arm's posture has arm_left_7 on its +0.68 rad stop
+# (18 % of the walk's ticks within 0.01 rad of it; docs/control.md, "The hands' reach from the
+# walking posture").
 name: multi_contact_walk_level
 robot: ../robots/talos.yaml
 world: ../worlds/guardrail_level.yaml
@@ -32,7 +37,7 @@ rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1
 initial_state:
   surface_poses:   # palms on the level plates, by the stance IK
-    - {surface: left_palm, position: [0.4, 0.25, 0.9], rpy: [0, 0, 0]}
+    - {surface: left_palm, position: [0.4, 0.25, 0.9], rpy: [0, 0, 3.14159265359]}
     - {surface: right_palm, position: [0.4, -0.25, 0.9], rpy: [0, 0, 0]}
   com_xy: [0.09, 0.0]   # the plan's CoM at the start of quadruple support
 sensors:

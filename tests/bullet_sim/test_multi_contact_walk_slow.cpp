@@ -223,10 +223,10 @@ int palmTimeouts(const std::vector<ClockHold>& holds, double max_shift) {
 TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   const ScenarioRun run = runScenario(kWalk, "multi_contact_walk");
   const WalkFigures f = expectTheWalkSucceeds(run);
-  // The README's figures (measured 1.37 cm, 0.018, 0.42, 3.3 mm), near their values.
-  EXPECT_LE(f.final_com_error, 0.016);
+  // The README's figures (measured 0.39 cm, 0.019, 0.38, 3.0 mm), near their values.
+  EXPECT_LE(f.final_com_error, 0.006);
   EXPECT_LE(f.worst_palm_error, 0.022);
-  EXPECT_LE(f.worst_speed_ratio, 0.5);
+  EXPECT_LE(f.worst_speed_ratio, 0.42);
   EXPECT_LE(f.worst_slip, 0.0035);
   if (run.exit_code != 0) return;
   const RunLog log = run.log();
@@ -236,9 +236,7 @@ TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   // the palm's F/T far below 50 N (measured: 6 of 6 palm landings, <= 12 N).
   const std::vector<ClockHold> holds = clockHolds(log);
   int palm_holds = 0;
-  double first_hold = 1e9;
   for (const ClockHold& h : holds) {
-    first_hold = std::min(first_hold, h.start);
     if (h.contact.find("palm") == std::string::npos) continue;
     ++palm_holds;
     EXPECT_NEAR(h.duration, 0.2, 0.002) << h.contact << " at " << h.start << " s";
@@ -246,21 +244,26 @@ TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   }
   EXPECT_EQ(palm_holds, 6);
   EXPECT_EQ(palmTimeouts(holds, 0.2), 6);
-  // The clock does hold, so the re-plan departs from the plan there: the re-planned DCM is the
-  // plan's within 0.1 mm until the first hold and parts from it by 2.2 cm after.
+  // The clock does hold (and catch up), so the re-plan departs from the plan there: the
+  // re-planned DCM is the plan's within 0.1 mm until the clock's first hold or catch-up and parts
+  // from it by 2.2 cm after.
+  double first_event = 1e9;
+  for (std::size_t k = 0; k < log.rows() && first_event > 1e8; ++k)
+    if (std::abs(log["plan_clock_rate"][k] - 1.0) > 1e-9) first_event = log["time"][k];
   double on_time = 0.0, parted = 0.0;
   for (std::size_t k = 0; k < log.rows(); ++k) {
     const double d = std::hypot(log["dcm_des_x"][k] - log["dcm_plan_x"][k],
                                 log["dcm_des_y"][k] - log["dcm_plan_y"][k]);
-    if (log["time"][k] < first_hold)
+    if (log["time"][k] < first_event)
       on_time = std::max(on_time, d);
     else
       parted = std::max(parted, d);
   }
   EXPECT_LE(on_time, 5e-4);
   EXPECT_GE(parted, 0.015);
-  // The final figure is the estimate's: the controller holds its estimated CoM on the reference
-  // within 0.24 cm, the estimate ends 1.16 cm off the true CoM (eq. 13 with the plan's yaw).
+  // At the end the controller holds its estimated CoM on the reference within 0.20 cm, and the
+  // estimate is 0.58 cm off the true CoM (eq. 13 with the plan's yaw; 1.16 cm with the equal palm
+  // targets before session 8).
   const auto at_end = [&](const std::string& a, const std::string& b) {
     return std::hypot(log[a + "_x"].back() - log[b + "_x"].back(),
                       log[a + "_y"].back() - log[b + "_y"].back());
@@ -268,7 +271,7 @@ TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   std::printf("on time %.5f m, parted %.4f m, final: est - true %.4f m, des - est %.4f m\n",
               on_time, parted, at_end("com_est", "true_com"), at_end("com_des", "com_est"));
   EXPECT_LE(at_end("com_des", "com_est"), 0.005);
-  EXPECT_GE(at_end("com_est", "true_com"), 0.008);
+  EXPECT_LE(at_end("com_est", "true_com"), 0.008);
   // What stays open: of the ZMP modification the DCM feedback asks the QP for, the measured ZMP
   // shows 0.16 (median; 0.06-0.30 over seeds 1-10 and every reference; the flat bipedal walk in
   // single support 0.88).
@@ -279,43 +282,45 @@ TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
 }
 
 // Issue 10.5: seeds (sensor noise) on which the preset before the switch (the plan-time
-// reference) fell, at 14.7 and 13.4 s, finish with the re-plan (measured 0.82 and 1.94 cm; over
-// seeds 1-10, 8 of 10 finish within 3 cm against 5 of 10, docs/control.md).
+// reference, equal palm targets) fell, at 14.7 and 13.4 s, finish with the re-plan (measured 1.27
+// and 0.46 cm with the left palm turned; over seeds 1-10, 10 of 10 finish within 3 cm, against 8
+// of 10 with equal targets and 5 of 10 with the plan-time reference, docs/control.md).
 TEST(MultiContactWalkSlow, FinishesOnTheSeedsThePlanTimeReferenceFellOn) {
   for (const int seed : {3, 4}) {
     SCOPED_TRACE(seed);
     const ScenarioRun run = runScenario(kWalk, "multi_contact_seed" + std::to_string(seed),
                                         "--seed " + std::to_string(seed));
     const WalkFigures f = expectTheWalkSucceeds(run);
-    EXPECT_LE(f.final_com_error, 0.022);
+    EXPECT_LE(f.final_com_error, 0.016);
   }
 }
 
 // Issue 11.6, the paper's ablation: the same walk with the original admittance of eq. 42 (no
 // null-space projection). The paper found it fails earlier; on TALOS with the level plates it
-// finishes under the same criteria (measured: final CoM 2.7 cm with the preset's centroidal
-// re-plan, 2.5 cm before it, palm ratio errors ≤ 0.022) with an ideal plant. With the robot
-// configuration's sensing, latency and model error (seed 1) it fell at 15.2 s (a knee on the
-// ground) with the plan-time reference, as the paper's did; with the re-plan (issue 10.5) it
-// finishes 0.6 cm off (`mcid reproduce`'s 5.3.2 b row): the ablation's difference, not yet
-// measured over seeds (open).
+// finishes under the same criteria (measured: final CoM 1.05 cm with the left palm turned, 2.7 cm
+// with equal palm targets and the preset's centroidal re-plan, 2.5 cm before it; palm ratio
+// errors ≤ 0.021) with an ideal plant. With the robot configuration's sensing, latency and model
+// error (seed 1) it fell at 15.2 s (a knee on the ground) with the plan-time reference, as the
+// paper's did; with the re-plan (issue 10.5) it finishes (`mcid reproduce`'s 5.3.2 b row): the
+// ablation's difference, not yet measured over seeds (open).
 TEST(MultiContactWalkSlow, FinishesWithTheOriginalAdmittanceToo) {
   const ScenarioRun run =
       runScenario(kWalk, "multi_contact_eq42",
                   "--set controller.params.tasks.feet.admittance.null_space=false"
                   " --set controller.params.tasks.hands.admittance.null_space=false " +
                       kIdealPlant);
-  expectTheWalkSucceeds(run);
+  EXPECT_LE(expectTheWalkSucceeds(run).final_com_error, 0.014);
 }
 
 // Issue 11.7: 0.1 s waist pushes mid-walk, 100 N sideways and 80 N forward, in the second cycle's
-// one-hand support (RF-LF-RH, the least supported phase).
+// one-hand support (RF-LF-RH, the least supported phase). Measured: final CoM 0.71, 0.47 and
+// 0.96 cm (README).
 TEST(MultiContactWalkSlow, SurvivesWaistPushesMidWalk) {
   for (const std::string force : {"0,100,0", "0,-100,0", "80,0,0"}) {
     const ScenarioRun run =
         runScenario(kWalk, "multi_contact_push", "--push base_link,15.0,0.1," + force);
     SCOPED_TRACE(force);
-    expectTheWalkSucceeds(run);
+    EXPECT_LE(expectTheWalkSucceeds(run).final_com_error, 0.012);
   }
 }
 
@@ -376,19 +381,20 @@ Eigen::Matrix3d palmRotationAtStart(const RunLog& log, const std::string& palm) 
 // joint angles) the right palm's frame is the left's mirrored in the sagittal plane and turned
 // 180° about its normal, so the plan's equal palm targets ask the two arms for non-mirror
 // postures. The right arm's is reachable; the left one's is not from there: with the plan's
-// equal targets (multi_contact_level.yaml) the left palm leaves its path from 0.45 s, the 1e4
-// palm pose task takes the legs and the torso (the left knee straightens from 0.80 to 0.0 rad,
-// the torso pitches 0.69 rad), arm_left_7 reaches its 8 N·m rating and then its +0.68 rad limit
-// (where the stance IK at the plates puts it too), the palm ends the reach 17 cm off its target
-// and the robot falls. Turned (the reach scenario, whose reach also takes 2.5 s instead of 1.5 s),
-// the reach needs at most 2.5 N·m of that wrist and keeps the palm within 1 cm (1.7 mm at the end).
-// Ideal plant: the mechanism is deterministic (the robot config's sensing gives the same fall, and
-// so do Table 1's friction off, K without J_r, and equal targets with a 3.0 or 4.5 s reach).
+// equal targets (multi_contact_level_equal_palms.yaml) the left palm leaves its path from 0.45 s,
+// the 1e4 palm pose task takes the legs and the torso (the left knee straightens from 0.80 to 0.0
+// rad, the torso pitches 0.69 rad), arm_left_7 reaches its 8 N·m rating and then its +0.68 rad
+// limit (where the stance IK at the plates puts it too), the palm ends the reach 17 cm off its
+// target and the robot falls. Turned (the reach scenario, whose reach also takes 2.5 s instead
+// of 1.5 s), the reach needs at most 2.5 N·m of that wrist and keeps the palm within 1 cm (1.7 mm
+// at the end). Ideal plant: the mechanism is deterministic (the robot config's sensing gives the
+// same fall, and so do Table 1's friction off, K without J_r, and equal targets with a 3.0 or 4.5 s
+// reach).
 TEST(MultiContactWalkSlow, WithEqualPalmTargetsTheLeftArmCannotReachFromTheWalkingPosture) {
   const std::string plant = "--set duration=4.0 " + kIdealPlant;
   const ScenarioRun equal =
       runScenario(kReachWalk, "multi_contact_reach_equal",
-                  "--set controller.plan=../plans/multi_contact_level.yaml " + plant);
+                  "--set controller.plan=../plans/multi_contact_level_equal_palms.yaml " + plant);
   const ScenarioRun turned = runScenario(kReachWalk, "multi_contact_reach_turned", plant);
   ASSERT_FALSE(equal.summary.is_null()) << equal.output;
   ASSERT_FALSE(turned.summary.is_null()) << turned.output;
