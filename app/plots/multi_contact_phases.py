@@ -4,7 +4,8 @@
 
 For every plan phase of an `mcid run` output directory (log.h5 or log.csv), averaged over the phase:
 - each palm's vertical ratio: desired (plan), QP reference, measured (F/T);
-- each palm's normal force along its surface normal (the palm's true orientation at t = 0), QP
+- each palm's normal force along its surface normal (the palm's true orientation where it first
+  supports), QP
   reference and measured, and the friction use |f_t| / (mu f_n) (median), QP and measured; a
   vertical palm force on a plate slanted by b uses tan(b) / mu of the pyramid;
 - the sum over the contacts of the force along x, QP against measured (m times the true CoM's
@@ -50,6 +51,15 @@ def effort_limits(robot_yaml):
     return out
 
 
+def surface_normal(c, palm):
+    """The palm's normal where it first supports (enabled, fully ramped in): a run that starts
+    from the walking posture has the hand pointing forward at t = 0, not on its plate."""
+    support = np.flatnonzero((c[f"{palm}_enabled"] > 0.5) & (c[f"{palm}_activation"] >= 0.999))
+    k = support[0] if support.size else 0
+    return rotation(c[f"true_{palm}_roll"][k], c[f"true_{palm}_pitch"][k],
+                    c[f"true_{palm}_yaw"][k])[:, 2]
+
+
 def main(argv):
     a = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     a.add_argument("run")
@@ -59,8 +69,7 @@ def main(argv):
     o = a.parse_args(argv[1:])
     _, c = read_log(run_log(o.run))
     t, phase = c["time"], c["plan_phase"]
-    normal = {p: rotation(c[f"true_{p}_roll"][0], c[f"true_{p}_pitch"][0], c[f"true_{p}_yaw"][0])[:, 2]
-              for p in PALMS}
+    normal = {p: surface_normal(c, p) for p in PALMS}
     limits = effort_limits(o.robot) if o.robot else {}
     print("phase  t0-t1 s | palm: sigma_z des/ref/meas, f_n ref/meas N, friction use ref/meas | "
           "sum f_x ref/meas N | CoM err x, ZMP mod x m" + (" | p90 |tau|/rating" if limits else ""))

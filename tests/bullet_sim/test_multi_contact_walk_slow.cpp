@@ -156,6 +156,14 @@ WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& rob
   return f;
 }
 
+/// Each of a walk's figures at most its bound (the README's figures, near their values).
+void expectFiguresWithin(const WalkFigures& f, const WalkFigures& bound) {
+  EXPECT_LE(f.final_com_error, bound.final_com_error);
+  EXPECT_LE(f.worst_palm_error, bound.worst_palm_error);
+  EXPECT_LE(f.worst_speed_ratio, bound.worst_speed_ratio);
+  EXPECT_LE(f.worst_slip, bound.worst_slip);
+}
+
 /// One hold of the plan clock (rate 0, section 5.1's late touchdown): when, for how long, the
 /// contact that lands (registered at the hold, not 0.1 s before it) and its largest F/T normal
 /// force during the hold.
@@ -222,12 +230,8 @@ int palmTimeouts(const std::vector<ClockHold>& holds, double max_shift) {
 
 TEST(MultiContactWalkSlow, WalksSidewaysAlongTheGuardrail) {
   const ScenarioRun run = runScenario(kWalk, "multi_contact_walk");
-  const WalkFigures f = expectTheWalkSucceeds(run);
   // The README's figures (measured 0.39 cm, 0.019, 0.38, 3.0 mm), near their values.
-  EXPECT_LE(f.final_com_error, 0.006);
-  EXPECT_LE(f.worst_palm_error, 0.022);
-  EXPECT_LE(f.worst_speed_ratio, 0.42);
-  EXPECT_LE(f.worst_slip, 0.0035);
+  expectFiguresWithin(expectTheWalkSucceeds(run), {0.006, 0.022, 0.42, 0.0035});
   if (run.exit_code != 0) return;
   const RunLog log = run.log();
   // Issue 10.5's diagnosis (docs/control.md, "The multi-contact walk under the plan clock"): a
@@ -334,10 +338,7 @@ TEST(MultiContactWalkSlow, SurvivesWaistPushesMidWalk) {
 // open touchdown policy); seeds 1-10: docs/control.md.
 TEST(MultiContactWalkSlow, ReachesThePlatesFromTheWalkingPostureAndWalks) {
   const ScenarioRun run = runScenario(kReachWalk, "multi_contact_reach");
-  const WalkFigures f = expectTheWalkSucceeds(run);
-  EXPECT_LE(f.final_com_error, 0.007);
-  EXPECT_LE(f.worst_palm_error, 0.03);
-  EXPECT_LE(f.worst_speed_ratio, 0.7);
+  expectFiguresWithin(expectTheWalkSucceeds(run), {0.007, 0.03, 0.7, 0.01});
 }
 
 /// What the reach (the plan's first phase, feet only, until `reach_end`) did to the left arm and
