@@ -36,6 +36,12 @@ void FallbackSolver::setup(const QpStructure& structure, const QpSettings& setti
   result_.y_bounds.setZero(structure.num_variables);
 }
 
+namespace {
+/// µs: the limit given to a backend when the budget is already spent (any positive value stops
+/// it at its first time check).
+constexpr double kSpentBudgetUs = 1e-6;
+}  // namespace
+
 double FallbackSolver::remaining(double start) const {
   return budget_us_ > 0.0 ? budget_us_ - (clock_() - start) : kQpInfinity;
 }
@@ -58,8 +64,11 @@ const QpResult& FallbackSolver::ranOutOfTime(double start, const char* where) {
 
 const QpResult& FallbackSolver::solve(const DenseQp& qp, WarmStart warm) {
   const double start = clock_();
-  // Each backend gets what is left of the budget (0 = none); its own cap then bounds it.
-  auto limitFor = [&](QpSolver& s) { s.setTimeLimit(budget_us_ > 0.0 ? remaining(start) : 0.0); };
+  // Each backend gets what is left of the budget; its own cap then bounds it. A budget already
+  // spent is passed as the smallest positive limit, not as 0, which a backend reads as "none".
+  auto limitFor = [&](QpSolver& s) {
+    s.setTimeLimit(budget_us_ > 0.0 ? std::max(remaining(start), kSpentBudgetUs) : 0.0);
+  };
 
   limitFor(*primary_);
   const QpResult& first = primary_->solve(qp, warm);

@@ -143,6 +143,24 @@ TEST(TimeBudget, PrimaryUsingTheWholeBudgetEndsTheChain) {
   EXPECT_LE(r.solve_us, 1000.0);
 }
 
+// A budget spent before the primary starts (here every clock read costs 1 µs of a 1 µs budget)
+// still bounds the primary: it gets a positive limit, not 0, which a backend reads as "no limit"
+// (seen under ASan: a 1 µs budget let the primary run unbounded on about half of the runs).
+TEST(TimeBudget, ABudgetSpentBeforeThePrimaryStillBoundsIt) {
+  double clock_us = 1000.0;
+  auto p = std::make_unique<ScriptedSolver>(
+      QpBackend::kActiveSet, clock_us, std::vector<ScriptedSolver::Step>{{QpStatus::kSolved, 50}});
+  auto s = std::make_unique<ScriptedSolver>(
+      QpBackend::kIpopt, clock_us, std::vector<ScriptedSolver::Step>{{QpStatus::kSolved, 1}});
+  ScriptedSolver* primary = p.get();
+  FallbackSolver solver(std::move(p), std::move(s), [&clock_us] { return clock_us += 1.0; });
+  solver.setup(QpStructure::dense(2, 0, 0), budget(1.0));
+  const QpResult& r = solver.solve(DenseQp::zeros(2, 0, 0), WarmStart::kNone);
+  ASSERT_EQ(primary->calls, 1);
+  EXPECT_GT(primary->limits[0], 0.0);
+  EXPECT_EQ(r.status, QpStatus::kTimeLimit);
+}
+
 TEST(TimeBudget, SecondaryIsNotStartedWithLessThanItsMinimumLeft) {
   // 800 µs of budget, Ipopt-like minimum 1000 µs: never started.
   Chain c({{QpStatus::kNumericalError, 10}}, {{QpStatus::kSolved, 1}}, budget(800, 1000));
