@@ -115,6 +115,19 @@ std::size_t firstTick(const std::vector<Tick>& ticks, bool (*pred)(const Tick&))
   return ticks.size();
 }
 
+/// The late touchdown's hold: its first tick (rate 0) and the tick the clock resumes after it.
+struct Hold {
+  std::size_t start, resume;
+};
+
+Hold lateTouchdownHold(const std::vector<Tick>& ticks) {
+  const Hold h{firstTick(ticks, [](const Tick& t) { return t.rate == 0.0; }),
+               firstTick(ticks, [](const Tick& t) { return t.wall > 2.75 && t.rate > 0.0; })};
+  EXPECT_LT(h.start, ticks.size());
+  EXPECT_LT(h.resume, ticks.size());
+  return h;
+}
+
 void expectConsistent(const Consistency& c) {
   // A reference whose finite differences are its derivatives to the integration's O(dt).
   EXPECT_LE(c.velocity, 2e-4);
@@ -142,10 +155,7 @@ TEST_F(CentroidalReplanTest, ALateTouchdownKeepsTheReferenceConsistentAndRejoins
     return on_time && (wall < 2.0 || wall >= 2.85);
   };
   const std::vector<Tick> ticks = run(true, 5.0, late);
-  const std::size_t hold = firstTick(ticks, [](const Tick& t) { return t.rate == 0.0; });
-  const std::size_t resume =
-      firstTick(ticks, [](const Tick& t) { return t.wall > 2.75 && t.rate > 0.0; });
-  ASSERT_LT(hold, ticks.size());
+  const auto [hold, resume] = lateTouchdownHold(ticks);
   ASSERT_LT(resume, ticks.size());
   EXPECT_NEAR(ticks[resume].wall - ticks[hold].wall, 0.15, 2e-3);
   EXPECT_NEAR(ticks.back().wall - ticks.back().plan_time, 0.15, 5e-3);
@@ -192,10 +202,7 @@ TEST_F(CentroidalReplanTest, WithTheSupportBoundTheZmpStaysInTheStanceSoleThroug
   settings.support_bound = true;
   const std::vector<Tick> bounded = run(settings, 5.0, late);
   const std::vector<Tick> constant = run(true, 5.0, late);
-  const std::size_t hold = firstTick(bounded, [](const Tick& t) { return t.rate == 0.0; });
-  const std::size_t resume =
-      firstTick(bounded, [](const Tick& t) { return t.wall > 2.75 && t.rate > 0.0; });
-  ASSERT_LT(hold, bounded.size());
+  const auto [hold, resume] = lateTouchdownHold(bounded);
   ASSERT_LT(resume, bounded.size());
   double bounded_out = -1.0, constant_out = -1.0;
   for (std::size_t k = hold; k < resume; ++k) {
