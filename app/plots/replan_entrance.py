@@ -2,11 +2,12 @@
 """Why the entrance walk and JVRC-1's walks keep the plan-time centroidal reference (issue 10.5;
 docs/control.md, "The entrance walk under the re-plan", "JVRC-1's walk under the re-plan"). RUNS
 holds `mcid run` directories (K = controller.params.transitions.centroidal_replan):
-  entrance_plan_yawY     config/scenarios/entrance_walk.yaml --set initial_state.yaw_deg=Y
-  entrance_replan_yawY   ... and --set K.enabled=true
-  entrance_support_yawY  ... and --set K.enabled=true --set K.support_bound=true
-  jvrc1_plan, jvrc1_replan   config/scenarios/jvrc1/flat_walk.yaml on the ideal plant, the second
-                         with --set K.enabled=true
+  entrance_plan_yawY     config/scenarios/entrance_walk.yaml --set initial_state.yaw_deg=Y --set K.enabled=false
+  entrance_replan_yawY   ... --set K.dcm_follows_clock=false (the pendulum alone)
+  entrance_support_yawY  ... --set K.dcm_follows_clock=false --set K.support_bound=true
+  entrance_follow_yawY   ... as shipped (the DCM following the clock; optional)
+  jvrc1_plan, jvrc1_replan   config/scenarios/jvrc1/flat_walk.yaml on the ideal plant, with
+                         --set K.enabled=false and --set K.dcm_follows_clock=false
 Panels: (a) entrance, yaw 0: how far the reference's DCM leads the plan's at the clock's time (x),
 the clock's holds shaded, the first post hit marked; (b) entrance, yaw 0: the left sole's lateral
 placement error (true − plan) around the post hits; (c) every yaw: the first left landing after the
@@ -28,8 +29,9 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_run import plt, read_log, run_log, write_figure  # noqa: E402
 
-MODES = [("plan", "plan-time reference (shipped)", "C0"), ("replan", "re-plan", "C3"),
-         ("support", "re-plan, ZMP bounded by the support", "C2")]
+MODES = [("plan", "plan-time reference", "C0"), ("replan", "re-plan, the pendulum alone", "C3"),
+         ("support", "re-plan, ZMP bounded by the support", "C2"),
+         ("follow", "re-plan, the DCM following the clock (shipped)", "C1")]
 
 
 def summary(run):
@@ -44,7 +46,7 @@ def post_hit(s, post="entrance_post"):
 
 
 def measures(s, c, half_width):
-    """The figures the slow tests hold (WbcBulletSlow.OnTheEntranceTheReplanMeetsThePost...)."""
+    """The figures the slow tests hold (WbcBulletSlow.OnTheEntranceTheReplanWithTheDcmHeld...)."""
     t = c["time"]
     hit = post_hit(s, "entrance_post_right")
     k = np.searchsorted(t, hit) if np.isfinite(hit) else len(t)

@@ -48,7 +48,7 @@ qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_it
 # sampled at plan time with its unscaled velocity (a spurious DCM error of c'/omega at each hold).
 # support_bound keeps the re-plan's ZMP in the loaded soles' hull: off, it measured worse on the
 # entrance walk (0 of 17 yaws finish; docs/control.md "The entrance walk under the re-plan").
-transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0, support_bound: false, support_margin: 0.01}}
+transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0, support_bound: false, support_margin: 0.01, dcm_follows_clock: false}}
 safety: {decay_time: 0.2, joint_damping: 20.0}
 measurement_check: {position_margin: 0.2, velocity_factor: 3.0, max_force: 1.0e4, max_torque: 2.0e3, max_acceleration: 200.0, max_angular_velocity: 30.0, max_time_step: 0.05}
 torque_limit_fraction: 1.0

@@ -18,14 +18,13 @@ controller:
     # preset's): with the paper's estimator the post hits turn the robot by 5 deg unseen and it
     # falls at 10.5 s (docs/control.md, "The entrance walk").
     estimator: {yaw: gyro}
-    # The plan-time centroidal reference, not the preset's re-plan (issue 10.5, docs/control.md
-    # "The entrance walk under the re-plan"): over 17 initial yaws (0-0.05 deg) 15 finish with it,
-    # 7 with the re-plan: the re-planned pendulum runs on through the holds (the clock holds at
-    # nearly every landing on the tiles), the body meets the right post a plan phase earlier (the
-    # double support before the left swing, not mid-swing), and the left foot lands 3.5 cm
-    # inward, which the falls follow. Bounded by the support region the re-plan does worse (0 of
-    # 17). Open.
-    transitions: {centroidal_replan: {enabled: false}}
+    # The preset's re-plan with its DCM following the plan clock (issue 10.5, docs/control.md
+    # "The entrance walk under the re-plan"): the clock holds at nearly every landing on the
+    # tiles, and the pendulum alone runs on through each hold, so the body met the right post a
+    # plan phase early and the next left landing went 3.5 cm inward (7 of 17 initial yaws
+    # finish). With the DCM held while the clock holds, 17 of 17 finish (the plan-time
+    # reference: 15 of 17).
+    transitions: {centroidal_replan: {dcm_follows_clock: true}}
     # The paper's self-collision constraint (section 3.3.4) for the pairs these walks bring close:
     # an arm pushed in by a guardrail or a post must not hit the torso or a leg.
     self_collision:

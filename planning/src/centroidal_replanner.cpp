@@ -48,7 +48,12 @@ void CentroidalReplanner::update(double dt,
   Eigen::Vector2d shift_target;
   for (int a = 0; a < 2; ++a) {
     const double gain = 1.0 + 1.0 / (plan.omega[a] * settings_.dcm_time_constant);
-    shift_target[a] = std::clamp(gain * (dcm_[a] - plan.dcm[a]), -shift_limit, shift_limit);
+    // With the DCM following the clock, the ZMP that moves ξ_plan(τ(t)) at r ξ̇_plan: p plus
+    // (1 − r) ξ̇_plan/ω (r ≤ 1: a catch-up keeps the plan's ZMP).
+    const double lag = settings_.dcm_follows_clock
+                           ? (1.0 - std::min(rate, 1.0)) * plan.dcm_velocity[a] / plan.omega[a]
+                           : 0.0;
+    shift_target[a] = std::clamp(gain * (dcm_[a] - plan.dcm[a]) + lag, -shift_limit, shift_limit);
   }
   // Within the support: cut δ back along its direction (p itself stays where the plan puts it).
   if (settings_.support_bound && support != nullptr)

@@ -197,6 +197,16 @@ TEST(ControllerParamsLoader, EstimatorAnchor) {
       config::loadControllerParams(config::controllerPresetPath("multi_contact"));
   EXPECT_EQ(multi_contact.estimator.anchor, ContactAnchor::kPlanned);
   EXPECT_TRUE(multi_contact.transitions.centroidal_replan.enabled);
+  // The DCM following the clock while it holds: JVRC-1's bipedal preset (and entrance_walk.yaml);
+  // off in TALOS's presets and by default.
+  EXPECT_FALSE(bipedal.transitions.centroidal_replan.dcm_follows_clock);
+  EXPECT_FALSE(multi_contact.transitions.centroidal_replan.dcm_follows_clock);
+  const ControllerParams jvrc1 =
+      config::loadControllerParams(config::controllerPresetPath("jvrc1/bipedal"));
+  EXPECT_TRUE(jvrc1.transitions.centroidal_replan.enabled);
+  EXPECT_TRUE(jvrc1.transitions.centroidal_replan.dcm_follows_clock);
+  EXPECT_FALSE(config::loadControllerParams(writeTempFile("default.yaml", "preset: x\n"))
+                   .transitions.centroidal_replan.dcm_follows_clock);
   EXPECT_EQ(
       config::loadControllerParams(writeTempFile("default.yaml", "preset: x\n")).estimator.anchor,
       ContactAnchor::kPlanned);

@@ -63,11 +63,12 @@ TEST(CollisionWalksSlow, UnevenFloorSeedTwoFinishesWithTheLateLandingDescending)
 bool isArm(const std::string& link) { return link.rfind("arm_", 0) == 0; }
 
 // The 11-step walk over the uneven tiles through the 0.62 m-class entrance (2.5 cm per side;
-// eq. 13 anchored at touchdown, the yaw from the gyro, the plan-time centroidal reference): it
-// finishes while the upper arms (just below the shoulders) hit the entrance posts, as in the
-// paper's Figures 5 and 6 a. Measured: final CoM 0.9 cm from the plan, yaw deviation 2.6 deg,
-// upper-arm hits on both posts from 10.36 s; 5 of 6 runs with 0-0.01 deg of initial yaw finish
-// (0.2-1.5 cm; 0.001 deg falls at 14.1 s; with the re-plan 3 of 6, docs/control.md). Two here.
+// eq. 13 anchored at touchdown, the yaw from the gyro, the centroidal re-plan with its DCM
+// following the plan clock, issue 10.5): it finishes while the upper arms (just below the
+// shoulders) hit the entrance posts, as in the paper's Figures 5 and 6 a. Measured: final CoM
+// 0.45 cm from the plan (yaw -0.003 deg: 1.95 cm), yaw deviation 3.3 deg, upper-arm hits on both
+// posts from 10.05 s; 17 of 17 runs with 0 to +-0.05 deg of initial yaw finish, no QP budget (the
+// plan-time reference 15 of 17; docs/control.md, "The entrance walk under the re-plan"). Two here.
 TEST(CollisionWalksSlow, EntranceWalkFinishesWhileTheUpperArmsHitThePosts) {
   for (const char* yaw : {"0", "-0.003"}) {
     const ScenarioRun run = runScenario("entrance_walk.yaml", std::string("entrance_") + yaw,
@@ -302,13 +303,18 @@ TEST(CollisionWalksSlow, WithoutTheAntiWindupTheFlatWalkFallsAtLambdaPointTwoOnl
   EXPECT_LT(finalComErrorOfSuccess(runWithoutAntiWindup("flat_walk", "2.0")), 0.006);  // 0.27 cm
 }
 
-// Section 5.3.1 on the uneven floor through the entrance: without the anti-windup the walk falls
-// at both gains, as the paper's did (measured: 8.4 s at λ = 2, 12.2 s at λ = 0.2); with it, it
-// succeeds (EntranceWalkFinishesWhileTheUpperArmsHitThePosts). The entrance walk keeps the
-// plan-time centroidal reference (entrance_walk.yaml, issue 10.5).
-TEST(CollisionWalksSlow, WithoutTheAntiWindupTheEntranceWalkFallsAtBothGains) {
-  EXPECT_LT(fallTime(runWithoutAntiWindup("entrance_walk", "2.0")), 11.0);  // 8.4 s measured
-  EXPECT_GT(fallTime(runWithoutAntiWindup("entrance_walk", "0.2")), 10.0);  // 12.2 s measured
+// Section 5.3.1 on the uneven floor through the entrance: without the anti-windup the walk fails
+// at both gains, as the paper's did; with it, it succeeds
+// (EntranceWalkFinishesWhileTheUpperArmsHitThePosts). With the re-plan whose DCM follows the clock
+// (entrance_walk.yaml, issue 10.5) λ = 2 no longer falls (8.4 s with the plan-time reference): it
+// walks to the end 5.7 cm off, missing the 5 cm criterion, its ratio error 0.178; λ = 0.2 falls
+// at 11.5 s (12.2 s with the plan-time reference).
+TEST(CollisionWalksSlow, WithoutTheAntiWindupTheEntranceWalkFailsAtBothGains) {
+  const ScenarioRun high = runWithoutAntiWindup("entrance_walk", "2.0");
+  ASSERT_FALSE(high.summary.is_null()) << high.output;
+  EXPECT_EQ(high.summary["success"], false);
+  EXPECT_TRUE(high.summary["fell"].get<bool>() || high.metric("final_com_error_xy") > 0.05);
+  EXPECT_GT(fallTime(runWithoutAntiWindup("entrance_walk", "0.2")), 10.0);  // 11.5 s measured
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsToThePlannedCoM) {
   const ScenarioRun run = runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk", kIdealPlant);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.summary["fell"], false);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.009);  // README: 0.6 cm (criterion 5 cm)
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.005);  // README: 0.33 cm (criterion 5 cm)
   EXPECT_EQ(run.metric("plan_finished"), 1.0);
   EXPECT_GT(run.metric("max_base_drift"), 2.3);  // it did walk the 2.5 m
   RecordProperty("final_com_error_xy", ::testing::PrintToString(run.metric("final_com_error_xy")));
@@ -82,28 +82,31 @@ static std::pair<std::vector<double>, double> earlyTouchdowns(const ScenarioRun&
   return {heights, estimate};
 }
 
-// Issue 10.5, why JVRC-1's presets keep the plan-time reference (docs/control.md, "JVRC-1's
-// walk under the re-plan"). Ideal plant. With the plan-time reference every landing is late (11
-// holds, no catch-up) and the estimate stays within 0.3 cm of the true CoM. With the re-plan the
-// pendulum runs on through the holds (its DCM up to 9 cm ahead of the plan's) and three swing feet
-// strike early, their sole frames still 2.2-3.2 cm up (a heel or an edge), bounce off (0 N), and
-// the clock catches up at 1.6-3x; the estimate, anchored at those touchdowns, moves 2.5 cm off
-// (2.3 cm at the one at 9.8 s), and the walk falls at 11.6 s with the DCM beyond JVRC-1's
-// 8 cm-wide sole.
-TEST(Jvrc1ScenariosSlow, WithTheReplanTheFeetStrikeEarlyAndTheEstimateMovesOff) {
-  const ScenarioRun plan_time =
-      runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_plan_time", kIdealPlant);
-  ASSERT_FALSE(plan_time.summary.is_null()) << plan_time.output;
-  const auto [plan_heights, plan_estimate] = earlyTouchdowns(plan_time, 10.9);
-  EXPECT_TRUE(plan_heights.empty());
-  EXPECT_LE(plan_estimate, 0.005);
+// Issue 10.5 on JVRC-1 (docs/control.md, "JVRC-1's walk under the re-plan"). Ideal plant. With
+// the re-planned pendulum alone (dcm_follows_clock off) the DCM runs on through each hold, the
+// late feet hover at the plan's floor height below the 50 N threshold to the hold's 0.2 s
+// timeout, and three swing feet strike early, their sole frames still 2.2-3.2 cm up (a heel or
+// an edge), bounce off, and the clock catches up at 1.6-3x; the estimate, anchored at those
+// touchdowns, moves 2.5 cm off, and the walk falls at 11.6 s. With the preset's re-plan, whose
+// DCM follows the clock (held while the clock holds), every landing but the last ends its hold
+// by a heel strike within 0.09-0.13 s, no foot strikes early, and the estimate stays within
+// 0.14 cm of the true CoM.
+TEST(Jvrc1ScenariosSlow, WithThePendulumAloneTheFeetStrikeEarlyAndWithTheDcmHeldTheyDoNot) {
+  const ScenarioRun shipped =
+      runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_replan_dcm", kIdealPlant);
+  ASSERT_FALSE(shipped.summary.is_null()) << shipped.output;
+  EXPECT_EQ(shipped.summary["fell"], false);
+  const auto [shipped_heights, shipped_estimate] = earlyTouchdowns(shipped, 10.9);
+  EXPECT_TRUE(shipped_heights.empty());
+  EXPECT_LE(shipped_estimate, 0.005);
 
-  const ScenarioRun replanned = runScenario(
-      "jvrc1/flat_walk.yaml", "jvrc1_flat_walk_replan",
-      "--set controller.params.transitions.centroidal_replan.enabled=true " + kIdealPlant);
-  ASSERT_FALSE(replanned.summary.is_null()) << replanned.output;
-  EXPECT_EQ(replanned.summary["fell"], true);
-  const auto [heights, estimate] = earlyTouchdowns(replanned, 10.9);
+  const ScenarioRun pendulum =
+      runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_replan_pendulum",
+                  "--set controller.params.transitions.centroidal_replan.dcm_follows_clock=false " +
+                      kIdealPlant);
+  ASSERT_FALSE(pendulum.summary.is_null()) << pendulum.output;
+  EXPECT_EQ(pendulum.summary["fell"], true);
+  const auto [heights, estimate] = earlyTouchdowns(pendulum, 10.9);
   EXPECT_GE(std::count_if(heights.begin(), heights.end(), [](double h) { return h >= 0.02; }), 2);
   EXPECT_GE(estimate, 0.02);
 }
@@ -159,16 +162,18 @@ TEST(Jvrc1ScenariosSlow, WithRealisticSensingStandsAndHoldsTheQuadrupleStance) {
 
 // With realistic sensing, latency and model error (the robot configuration's default), anchored
 // at touchdown (the scenario's eq. 13 anchor; with the plan's anchors seed 1 falls at 9.25 s):
-// docs/your_robot.md, "Realistic sensing on JVRC-1", seeds 1-6 all finish at 0.1-2.2 cm.
+// docs/your_robot.md, "Realistic sensing on JVRC-1", seeds 1-6 all finished at 0.1-2.2 cm with the
+// plan-time reference; with the preset's re-plan (issue 10.5) seeds 1-3 finish 0.37, 1.19 and
+// 0.51 cm off (0.46, 2.2 and 0.13 before).
 TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsWithRealisticSensing) {
   const ScenarioRun run =
       runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real", kRealisticSeedOne);
-  expectWalkFinished(run, 0.008, "seed 1");  // README: 0.46 cm (criterion 5 cm)
+  expectWalkFinished(run, 0.006, "seed 1");  // README: 0.37 cm (criterion 5 cm)
   for (const int seed : {2, 3}) {
     const std::string s = std::to_string(seed);
     expectWalkFinished(runScenario("jvrc1/flat_walk.yaml", "jvrc1_flat_walk_real_seed" + s,
                                    kRealisticSeedOne + " --set seed=" + s),
-                       0.03, "seed " + s);  // 2.2 and 0.13 cm
+                       0.02, "seed " + s);  // 1.19 and 0.51 cm
   }
 }
 

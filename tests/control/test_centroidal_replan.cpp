@@ -6,6 +6,7 @@
 // sampled at plan time (the default) fails the same finite-difference check during a hold.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "alloc_counter.hpp"
@@ -23,6 +24,8 @@ namespace mcid::test {
 namespace {
 
 constexpr double kDt = 1e-3;
+/// m: how far the DCM-following reference's DCM may lead the held plan's through a 0.15 s hold.
+constexpr double kDcmLeadInHold = 0.012;  // 9.3 mm measured
 
 struct Tick {
   double wall = 0.0, plan_time = 0.0, rate = 1.0;
@@ -216,6 +219,59 @@ TEST_F(CentroidalReplanTest, WithTheSupportBoundTheZmpStaysInTheStanceSoleThroug
   expectConsistent(consistency(bounded, 0, bounded.size()));
   // The bounded return is slower (its DCM ran further during the hold): 2 s instead of 1.5.
   const auto [com, dcm] = distanceToPlan(bounded, resume + 2000, bounded.size());
+  EXPECT_LE(com, 3e-3);
+  EXPECT_LE(dcm, 3e-3);
+  const auto on_plan = [](double, bool on_time) { return on_time; };
+  const std::vector<Tick> on_time = run(settings, 4.0, on_plan);
+  EXPECT_LE(distanceToPlan(on_time, 0, on_time.size()).second, 1e-3);
+}
+
+// With the DCM following the clock the same 0.15 s hold keeps the reference's DCM at the plan's
+// (held) one: its ZMP goes to the DCM while the CoM moves on towards it. δ's 0.02 s smoothing
+// lets the DCM drift 9 mm at the hold's start, which the feedback then takes back (e/T, 3 cm/s);
+// the pendulum alone leads by 6.5 cm. Consistent throughout (ξ's finite differences within
+// 0.015 m/s of ξ̇: the ZMP moves up to 7 mm per tick at the hold's start and the exact step holds
+// it over the tick), on the plan on time and back on it after the touchdown.
+TEST_F(CentroidalReplanTest, WithTheDcmFollowingTheClockAHoldStopsTheDcmAndTheCoMMovesOn) {
+  const auto late = [](double wall, bool on_time) {
+    return on_time && (wall < 2.0 || wall >= 2.85);
+  };
+  CentroidalReplanSettings settings;
+  settings.enabled = true;
+  settings.dcm_follows_clock = true;
+  // δ's bound large enough for the feedforward ξ̇_plan/ω (up to 0.15 m here): with the presets'
+  // 0.10 m it is clipped and the DCM drifts on, more slowly (docs/control.md).
+  settings.max_zmp_shift = 0.3;
+  const std::vector<Tick> ticks = run(settings, 5.0, late);
+  CentroidalReplanSettings alone = settings;
+  alone.dcm_follows_clock = false;
+  const std::vector<Tick> pendulum = run(alone, 5.0, late);
+
+  const auto [hold, resume] = lateTouchdownHold(ticks);
+  ASSERT_LT(resume, ticks.size());
+  const Consistency c = consistency(ticks, 0, ticks.size());
+  EXPECT_LE(c.velocity, 2e-4);
+  EXPECT_LE(c.acceleration, 0.05);
+  EXPECT_LE(c.dcm, 1e-9);
+  EXPECT_LE(c.dcm_velocity, 0.015);  // 0.012
+  EXPECT_LE(c.acceleration_step, 0.1);
+  const double lead = distanceToPlan(ticks, hold, resume).second;
+  std::printf("DCM lead in the hold %.4f m (the pendulum alone %.4f m)\n", lead,
+              distanceToPlan(pendulum, hold, resume).second);
+  EXPECT_LE(lead, kDcmLeadInHold);
+  EXPECT_GT(distanceToPlan(pendulum, hold, resume).second, 5.0 * lead);
+  double speed_in_hold = 0.0, dcm_speed_late_in_hold = 0.0;
+  for (std::size_t k = hold; k < resume; ++k) {
+    speed_in_hold = std::max(speed_in_hold, ticks[k].ref.com_velocity.head<2>().norm());
+    if (k >= hold + 100)  // after 5 smoothing time constants
+      dcm_speed_late_in_hold =
+          std::max(dcm_speed_late_in_hold, ticks[k].ref.dcm_velocity.head<2>().norm());
+  }
+  std::printf("CoM speed in the hold %.3f m/s, DCM speed after 0.1 s %.4f m/s\n", speed_in_hold,
+              dcm_speed_late_in_hold);
+  EXPECT_GT(speed_in_hold, 0.1);
+  EXPECT_LE(dcm_speed_late_in_hold, 0.04);  // 0.034: the feedback taking the drift back
+  const auto [com, dcm] = distanceToPlan(ticks, resume + 1500, ticks.size());
   EXPECT_LE(com, 3e-3);
   EXPECT_LE(dcm, 3e-3);
   const auto on_plan = [](double, bool on_time) { return on_time; };

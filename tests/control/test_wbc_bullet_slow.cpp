@@ -322,24 +322,26 @@ static EntranceMeasures entranceMeasures(const ScenarioRun& run) {
   return m;
 }
 
-// Issue 10.5, why the entrance walk keeps the plan-time reference (docs/control.md, "The entrance
-// walk under the re-plan"; 17 initial yaws: 15 finish with the plan-time reference, 7 with the
-// re-plan, 0 with the re-plan bounded by the support). After each hold (the clock holds at nearly
-// every landing on the tiles) the re-plan's pendulum has run on: its DCM leads the plan's by up
-// to 9 cm (x), and δ, steering it back, puts the reference's ZMP up to 4.4 cm outside the
-// loaded sole (0.63 s of the walk, much of it while the clock holds). The body then meets the
-// right post at the same wall time (10.2 s) but a plan phase earlier: at the end of the double
-// support before the left swing (phase 15, 17 of 17 yaws) rather than mid-swing (phase 16, 16 of
-// 17); the push comes through the whole left swing, the QP buys the CoM task's acceleration with
-// the swing leg, and the left foot lands 3.2-3.9 cm inward of its plan (16 of 17; the plan-time
-// reference 0.5-2.1 cm but in its two falls), which the falls follow (12.4-14.2 s). Bounding the
-// ZMP by the support region instead keeps it realisable but lets the reference's DCM run off
-// during each hold: the body meets the left post at 9.0 s and the walk falls at 10.3 s. Yaw 0, no
-// QP budget.
-TEST(WbcBulletSlow, OnTheEntranceTheReplanMeetsThePostAPhaseEarlyAndTheNextLandingGoesInward) {
+// Issue 10.5 on the entrance walk (docs/control.md, "The entrance walk under the re-plan"; 17
+// initial yaws: 17 finish with the shipped re-plan, its DCM following the clock, 15 with the
+// plan-time reference, 7 with the re-planned pendulum alone, 0 with the pendulum bounded by the
+// support). The clock holds at nearly every landing on the tiles. The pendulum alone runs on
+// through each hold: its DCM leads the plan's by up to 9 cm (x), and δ, steering it back, puts
+// the reference's ZMP up to 4.4 cm outside the loaded sole; the body then meets the right post a
+// plan phase earlier (phase 15, the double support before the left swing, not mid-swing: phase
+// 16), the push comes through the whole left swing, and the left foot lands 3.2-3.9 cm inward of
+// its plan, which the falls follow. Bounding that ZMP by the support region lets the reference's
+// DCM run off during each hold: the body meets the left post at 9.0 s and the walk falls at
+// 10.3 s. With the DCM held while the clock holds (its ZMP at the DCM, δ at its 0.10 m bound:
+// outside the sole by up to 4.9 cm in the holds, the DCM's lead cut to 6.1 cm) the body meets the
+// right post mid-swing as the plan-time reference's does, the left foot lands 0.7 cm inward and
+// the walk finishes 0.45 cm off. Yaw 0, no QP budget.
+TEST(WbcBulletSlow,
+     OnTheEntranceTheReplanWithTheDcmHeldMeetsThePostMidSwingAsThePlanTimeReference) {
   const std::string no_budget = " --set controller.params.qp.time_limit_fraction=0";
-  const std::string replan = "--set controller.params.transitions.centroidal_replan.enabled=true";
-  const ScenarioRun plan_time = runScenario("entrance_walk.yaml", "entrance_plan_time", no_budget);
+  const std::string k = "--set controller.params.transitions.centroidal_replan.";
+  const ScenarioRun plan_time =
+      runScenario("entrance_walk.yaml", "entrance_plan_time", k + "enabled=false" + no_budget);
   ASSERT_FALSE(plan_time.summary.is_null()) << plan_time.output;
   EXPECT_EQ(plan_time.exit_code, 0) << plan_time.output;
   const EntranceMeasures p = entranceMeasures(plan_time);
@@ -348,8 +350,18 @@ TEST(WbcBulletSlow, OnTheEntranceTheReplanMeetsThePostAPhaseEarlyAndTheNextLandi
   EXPECT_LE(p.max_outside, 0.0);
   EXPECT_LE(p.lead, 1e-6);
 
+  const ScenarioRun shipped = runScenario("entrance_walk.yaml", "entrance_replan_dcm", no_budget);
+  ASSERT_FALSE(shipped.summary.is_null()) << shipped.output;
+  EXPECT_EQ(shipped.exit_code, 0) << shipped.output;
+  EXPECT_LE(shipped.metric("final_com_error_xy"), 0.007);  // 0.45 cm
+  const EntranceMeasures d = entranceMeasures(shipped);
+  EXPECT_EQ(d.hit_phase, 16);
+  EXPECT_GE(d.left_landing_error, -0.015);  // -0.7 cm
+  EXPECT_LE(d.lead, 0.07);                  // 6.1 cm
+
+  const std::string pendulum = k + "dcm_follows_clock=false";
   const ScenarioRun replanned =
-      runScenario("entrance_walk.yaml", "entrance_replan", replan + no_budget);
+      runScenario("entrance_walk.yaml", "entrance_replan", pendulum + no_budget);
   ASSERT_FALSE(replanned.summary.is_null()) << replanned.output;
   const EntranceMeasures r = entranceMeasures(replanned);
   EXPECT_EQ(r.hit_phase, 15);
@@ -357,11 +369,10 @@ TEST(WbcBulletSlow, OnTheEntranceTheReplanMeetsThePostAPhaseEarlyAndTheNextLandi
   EXPECT_GE(r.outside, 0.5);
   EXPECT_GE(r.max_outside, 0.03);
   EXPECT_GE(r.lead, 0.07);
+  EXPECT_GT(r.lead, d.lead + 0.02);
 
-  const ScenarioRun bounded = runScenario(
-      "entrance_walk.yaml", "entrance_replan_support",
-      replan + " --set controller.params.transitions.centroidal_replan.support_bound=true" +
-          no_budget);
+  const ScenarioRun bounded = runScenario("entrance_walk.yaml", "entrance_replan_support",
+                                          pendulum + " " + k + "support_bound=true" + no_budget);
   ASSERT_FALSE(bounded.summary.is_null()) << bounded.output;
   const EntranceMeasures b = entranceMeasures(bounded);
   EXPECT_LE(b.max_outside, 0.0);

@@ -340,7 +340,7 @@ ControllerParams readControllerParams(const YamlNode& root) {
     if (t.has("centroidal_replan")) {
       const YamlNode r = t["centroidal_replan"];
       r.allowOnly({"enabled", "dcm_time_constant", "max_zmp_shift", "zmp_smoothing_time",
-                   "height_bandwidth", "support_bound", "support_margin"});
+                   "height_bandwidth", "support_bound", "support_margin", "dcm_follows_clock"});
       CentroidalReplanSettings& c = p.transitions.centroidal_replan;
       c.enabled = r.getBool("enabled", c.enabled);
       c.dcm_time_constant = r.getDouble("dcm_time_constant", c.dcm_time_constant);
@@ -353,6 +353,7 @@ ControllerParams readControllerParams(const YamlNode& root) {
       if (!(c.height_bandwidth > 0.0)) r["height_bandwidth"].fail("must be > 0 1/s");
       c.support_bound = r.getBool("support_bound", c.support_bound);
       c.support_margin = r.getDouble("support_margin", c.support_margin);
+      c.dcm_follows_clock = r.getBool("dcm_follows_clock", c.dcm_follows_clock);
       if (!(c.support_margin >= 0.0)) r["support_margin"].fail("must be >= 0 m");
     }
   }

@@ -54,11 +54,14 @@ estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, yaw: gyro}  # change 3: the
 joint_limits: {position_margin: 0.02, position_horizon: 0.1, velocity_horizon: 0.02, velocity_fraction: 1.0}
 self_collision: {pairs: [], influence_distance: 0.08, safety_distance: 0.02, damping: 1.0, horizon: 0.02}
 qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_iterations: 1000, time_limit_us: 0, time_limit_fraction: 0}  # budget: time_limit_us, or this fraction of the control period (0: none)
-# transitions.centroidal_replan (issue 10.5): off on JVRC-1, unlike TALOS's bipedal preset: with
-# it the flat walk falls at 11.6 s (ideal plant) and the entrance walk at 12.3 s, and the weight
-# shift misses its criterion (docs/control.md, "JVRC-1's walk under the re-plan": three swing feet
-# strike early, 2-3 cm up, and the clock takes them for touchdowns).
-transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: false, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0, support_bound: false, support_margin: 0.01}}
+# transitions.centroidal_replan (issue 10.5): on, as TALOS's, with its DCM following the plan
+# clock (dcm_follows_clock): with the pendulum alone the flat walk fell at 11.6 s (ideal plant; the
+# re-planned DCM runs on through each hold, the late feet hover at the plan's floor height to the
+# hold's 0.2 s timeout, and three strike early, 2-3 cm up). With the DCM held while the clock holds
+# it finishes 0.33 cm off (0.59 with the plan-time reference). The weight shift and the entrance
+# walk keep the plan-time reference in their scenarios (docs/control.md, "JVRC-1's walk under the
+# re-plan").
+transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0, support_bound: false, support_margin: 0.01, dcm_follows_clock: true}}
 safety: {decay_time: 0.2, joint_damping: 20.0}
 measurement_check: {position_margin: 0.2, velocity_factor: 3.0, max_force: 1.0e4, max_torque: 2.0e3, max_acceleration: 200.0, max_angular_velocity: 30.0, max_time_step: 0.05}
 torque_limit_fraction: 1.0

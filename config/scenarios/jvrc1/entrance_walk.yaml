@@ -21,7 +21,10 @@ controller:
     # A late landing keeps descending while the plan clock holds, as in TALOS's uneven walks
     # (config/scenarios/uneven_walk.yaml): without it JVRC-1 falls on the tiles at 8.9 s,
     # before it reaches the entrance.
-    transitions: {descent_speed: 0.1}
+    # The plan-time centroidal reference, not the preset's re-plan (issue 10.5): with the re-plan
+    # seeds 1-5 all fall at 12.0-12.4 s (the plan-time reference: seeds 1, 3 and 4 finish;
+    # docs/control.md, "JVRC-1's walk under the re-plan"). Open.
+    transitions: {descent_speed: 0.1, centroidal_replan: {enabled: false}}
 duration: 18.0
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1

@@ -11,6 +11,12 @@ controller:
   type: wbc
   preset: ../../controllers/jvrc1/bipedal.yaml   # Table 2 with 3 changes for JVRC-1
   plan: ../../plans/jvrc1/weight_shift.yaml
+  params:
+    # The plan-time centroidal reference, not the preset's re-plan (issue 10.5): the clock never
+    # holds here, so the two references agree within 0.2 mm, but the steady ratio error, near its
+    # criterion, spreads over 0.031-0.057 with either across initial yaws of 0 and +-0.001 deg
+    # (docs/control.md, "JVRC-1's walk under the re-plan"): at yaw 0 the re-plan measures 0.057.
+    transitions: {centroidal_replan: {enabled: false}}
 duration: 16.5
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1

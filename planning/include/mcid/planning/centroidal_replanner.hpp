@@ -22,6 +22,10 @@
 // ċ, c̈, ξ and ξ̇ are continuous and consistent with each other for any rate. The height, which no
 // pendulum constrains, follows the time-warped plan (c_z(τ), r ċ_z, r² c̈_z) through a critically
 // damped third-order filter: position, velocity and acceleration continuous across rate steps.
+// With `dcm_follows_clock`, δ's target also carries the feedforward (1 − min(r, 1)) ξ̇_plan/ω:
+// since ξ_plan − p = ξ̇_plan/ω, u = ξ_plan − r ξ̇_plan/ω + k e makes ė = −e/T for the DCM error
+// e = ξ − ξ_plan(τ) whatever r ≤ 1, so a hold stops the reference's DCM where the plan's stops
+// (ξ̇ = 0: u = ξ) and the CoM moves on towards it (ċ = ω (ξ − c)), still an exact pendulum.
 // With `support_bound`, δ's target is also cut back along its direction until u lies in the
 // support region at the clock's time (shrunk by `support_margin`): the stance sole in single
 // support, the hull of the soles in double support. A constant bound alone lets u leave the sole
@@ -45,6 +49,12 @@ struct CentroidalReplanSettings {
   /// Keep u = p + δ's target inside the support region given to update() (shrunk by the margin).
   bool support_bound = false;
   double support_margin = 0.01;  ///< m: inward margin of the support bound
+  /// The DCM follows the clock: δ's target gets the feedforward (1 − min(r, 1)) ξ̇_plan / ω, so
+  /// that the reference's DCM is the plan's at the clock's time, ξ_plan(τ(t)), at rate r ≤ 1 too:
+  /// while the clock holds (r = 0) the ZMP goes to the DCM (ξ̇ = 0) and the CoM moves on towards
+  /// it, as the plan-time reference's DCM stops (docs/control.md, "The hold: the DCM waits").
+  /// Off: while the clock holds, the ZMP stays where the plan holds it and the DCM runs on.
+  bool dcm_follows_clock = false;
 };
 
 class CentroidalReplanner {
