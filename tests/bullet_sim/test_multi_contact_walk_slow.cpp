@@ -134,8 +134,29 @@ WalkMeasures measureWalk(const RunLog& log, const std::string& robot_file) {
   return m;
 }
 
-// The success criteria of issue 11.1 on one run (of TALOS unless `robot_file` names another).
-WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& robot_file = "") {
+/// A palm's measured vertical ratio against the plan's sigma_z, RMS over the ticks it is enabled.
+double palmRatioRms(const RunLog& log, const std::string& palm) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < log.rows(); ++k) {
+    if (log[palm + "_enabled"][k] < 0.5) continue;
+    sum += std::pow(log[palm + "_ratio_meas_z"][k] - log[palm + "_ratio_des_z"][k], 2);
+    ++n;
+  }
+  return n > 0 ? std::sqrt(sum / n) : 0.0;
+}
+
+/// Whether a contact's slip (true horizontal displacement within a support episode) is held to
+/// the tests' 1 cm no-slip criterion or only measured (JVRC-1's 45° palms, which creep: open).
+enum class Slip { kCriterion, kMeasuredOnly };
+
+// The success criteria of issue 11.1 on one run (of TALOS unless `robot_file` names another): the
+// issue's five (no fall and the plan finishes, final CoM within 3 cm, each palm's measured ratio
+// within 0.05 of sigma_z per quadruple hold, no measurement-check trip, no joint beyond its speed
+// limit) and the tests' own no-slip criterion unless `slip` says it is only measured.
+WalkFigures expectTheWalkSucceeds(const ScenarioRun& run,
+                                  const std::string& robot_file = "",
+                                  Slip slip = Slip::kCriterion) {
   EXPECT_EQ(run.exit_code, 0) << run.output;
   if (run.exit_code != 0) return {};
   EXPECT_FALSE(run.summary["fell"].get<bool>());
@@ -149,7 +170,9 @@ WalkFigures expectTheWalkSucceeds(const ScenarioRun& run, const std::string& rob
   for (const PalmHold& h : m.palm_holds)
     EXPECT_LE(std::abs(h.error), 0.05) << h.palm << " in the hold from t = " << h.start << " s";
   EXPECT_GE(m.holds, 12);  // 3 cycles × 4 moves (and the start and stop holds)
-  for (const auto& [contact, slip] : m.slip) EXPECT_LE(slip, 0.01) << contact << " slips";
+  if (slip == Slip::kCriterion) {
+    for (const auto& [contact, moved] : m.slip) EXPECT_LE(moved, 0.01) << contact << " slips";
+  }
   const WalkFigures& f = m.figures;
   std::printf("final CoM %.4f m, worst palm ratio error %.4f, speed ratio %.3f, slip %.4f m\n",
               f.final_com_error, f.worst_palm_error, f.worst_speed_ratio, f.worst_slip);
@@ -622,46 +645,39 @@ TEST(MultiContactWalkSlow, JvrcWristsStickInTheHandsSwings) {
   EXPECT_LT(without.end_error, 0.03);
 }
 
-// The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback (OPEN, disabled until it
-// passes), on the 0.90 m plates (at 0.80 m the four-contact chain nearly locks the CoM's forward
-// lean, docs/control.md "the closed chain's CoM mobility") with JVRC-1's rotor inertia and the
-// prioritised solve (jvrc1/multi_contact_walk_high_rotors.yaml; docs/control.md, "JVRC-1 on the
-// 45° plates (session 8)"). With the robot config's sensing, seed 1 meets every criterion but
-// one: the palms creep 1.2-1.5 cm down their plates and the left sole lands 1.0 cm from where its
-// support began (criterion 1 cm; JvrcWithItsRotorsAndThePrioritisedSolveFinishesTheWalk below);
-// seed 2's worst palm hold is 0.054 off its sigma_z, seed 4 falls at 31.8 s. History: the session-6
-// scenario (jvrc1/multi_contact_walk_high.yaml, bounded_slack rows) falls at 24.7 s on the ideal
-// plant, 18.9 s with the rotors (the palm carrying 0.30 alone turns about the plate normal and
-// slides off).
+// The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback, with the tests' no-slip
+// criterion (OPEN, disabled until it passes): the shipped jvrc1/multi_contact_walk.yaml, on the
+// 0.90 m plates (at 0.80 m the four-contact chain nearly locks the CoM's forward lean,
+// docs/control.md "the closed chain's CoM mobility") with JVRC-1's rotor inertia and the
+// prioritised solve (docs/control.md, "JVRC-1 on the 45° plates (session 8)"). With the robot
+// config's sensing, seed 1 meets every criterion of the issue
+// (JvrcMeetsTheIssuesCriteriaOnThe45DegreePlates below) but not this one: the palms creep 1.2-1.5
+// cm down their plates and the left sole lands 1.0 cm from where its support began (criterion 1
+// cm); seed 2's worst palm hold is 0.054 off its sigma_z, seed 4 falls at 31.8 s. History: the
+// session-6 scenario (jvrc1/multi_contact_walk_high.yaml, bounded_slack rows) falls at 24.7 s on
+// the ideal plant, 18.9 s with the rotors (the palm carrying 0.30 alone turns about the plate
+// normal and slides off).
 TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
-  const ScenarioRun run =
-      runScenario("jvrc1/multi_contact_walk_high_rotors.yaml", "jvrc1_multi_contact");
+  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact");
   expectTheWalkSucceeds(run, "jvrc1.yaml");
 }
 
-// The walk above, seed 1, what holds of issue 11.1's criteria (docs/control.md, "JVRC-1 on the
-// 45° plates (session 8)"): JVRC-1 with its rotor inertia and the prioritised solve walks the
-// three cycles on the 45° plates with the robot config's sensing, the plan finishes, the final CoM
-// is 1.8 cm from the plan, each palm's measured sigma_z is within 0.038 of the plan's in every
-// quadruple hold, no measurement-check trip, the joints stay <= 0.22 of their speed limits, and no
-// palm turns about its plate normal by more than 0.1 rad (2.3-2.5 rad with the bounded_slack
-// rows). What fails (open): the contacts' slip, criterion 1 cm: the palms creep 11.7 / 14.8 mm
-// down their plates, the left sole moves 10.4 mm (it is ramped in 2 cm above the floor: the LF
-// swing ends short of its target at the leg's reach).
-TEST(MultiContactWalkSlow, JvrcWithItsRotorsAndThePrioritisedSolveFinishesTheWalk) {
-  const ScenarioRun run =
-      runScenario("jvrc1/multi_contact_walk_high_rotors.yaml", "jvrc1_multi_contact_rotors");
-  ASSERT_EQ(run.exit_code, 0) << run.output;  // no fall, the plan finishes, final CoM <= 3 cm
-  EXPECT_FALSE(run.summary["fell"].get<bool>());
-  EXPECT_LE(run.metric("plan_time_left"), 0.05);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.025);  // 1.8 cm
-  EXPECT_EQ(run.metric("measurement_rejections"), 0.0);
-  EXPECT_EQ(run.metric("qp_failures"), 0.0);
+// Issue 11's done-when on JVRC-1 (TALOS's wrists cannot carry the 45° plates), seed 1 with the
+// robot config's sensing (docs/control.md, "JVRC-1's 45° walk, shipped"): the shipped scenario,
+// the 0.90 m plates, JVRC-1's rotor inertia and the prioritised solve, meets the issue's five
+// criteria: the plan finishes, the final CoM is 1.8 cm from the plan, each palm's measured sigma_z
+// is within 0.038 of the plan's in every quadruple hold, no measurement-check trip, the joints stay
+// <= 0.22 of their speed limits; and no palm turns about its plate normal by more than 0.1 rad
+// (2.3-2.5 rad with the bounded_slack rows). The tests' own no-slip criterion (1 cm) is not met
+// (open, DISABLED_JvrcWalksOnThe45DegreePlates above): the palms creep 11.7 / 14.8 mm down their
+// plates, the left sole moves 10.4 mm (it is ramped in 2 cm above the floor: the LF swing ends
+// short of its target at the leg's reach); asserted near their values so that a change shows.
+TEST(MultiContactWalkSlow, JvrcMeetsTheIssuesCriteriaOnThe45DegreePlates) {
+  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_s1");
+  const WalkFigures f = expectTheWalkSucceeds(run, "jvrc1.yaml", Slip::kMeasuredOnly);
+  expectFiguresWithin(f, {0.025, 0.045, 0.3, 0.018});  // 1.8 cm, 0.038, 0.22, 14.8 mm
+  if (run.exit_code != 0) return;
   const RunLog log = run.log();
-  const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
-  EXPECT_GE(m.holds, 12);
-  EXPECT_LE(m.figures.worst_palm_error, 0.045);  // 0.038 (criterion 0.05)
-  EXPECT_LE(m.figures.worst_speed_ratio, 0.3);   // 0.22
   // The palms stay put about their normals: each palm's rotation about its own normal since t = 0
   // (every placement has the plan's orientation), from its true roll, pitch and yaw.
   double worst_turn = 0.0;
@@ -680,14 +696,61 @@ TEST(MultiContactWalkSlow, JvrcWithItsRotorsAndThePrioritisedSolveFinishesTheWal
     }
   }
   EXPECT_LT(worst_turn, 0.12);  // 0.096 rad (2.3-2.5 rad with the bounded_slack rows)
-  // Open: the slips (criterion 1 cm), asserted near their values so that a change shows.
-  EXPECT_GT(m.slip.at("left_palm"), 0.01);
-  EXPECT_LE(m.figures.worst_slip, 0.018);  // 14.8 mm (the left palm)
-  std::printf("final CoM %.4f m, worst palm %.4f, speed %.3f, palms turn <= %.3f rad, slips: ",
-              run.metric("final_com_error_xy"), m.figures.worst_palm_error,
-              m.figures.worst_speed_ratio, worst_turn);
+  const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
+  EXPECT_GT(m.slip.at("left_palm"), 0.01);            // open: the palms creep (criterion 1 cm)
+  EXPECT_LE(palmRatioRms(log, "right_palm"), 0.025);  // 0.022 (eq. 42: 0.034, below)
+  std::printf("palms turn <= %.3f rad, slips: ", worst_turn);
   for (const auto& [contact, slip] : m.slip) std::printf("%s %.4f ", contact.c_str(), slip);
   std::printf("\n");
+}
+
+// Issue 11.6's ablation on JVRC-1: the same walk with eq. 42's admittance instead of eq. 45's
+// null-space form (`null_space: false` on the feet and hands), seed 1, the robot config's sensing.
+// The paper found that it fails earlier and tracks the ratios worse. Measured: it does not fail
+// earlier (the plan finishes, final CoM 1.53 cm against 1.81 cm), and it tracks the palms' ratios
+// worse: the worst quadruple hold is 0.052 off sigma_z (the issue's criterion 0.05; eq. 45: 0.038),
+// the right palm's RMS 0.034 against 0.022 (docs/figures/jvrc1_multi_contact_forces.png).
+TEST(MultiContactWalkSlow, JvrcWithEq42sAdmittanceThePalmsTrackTheirRatiosWorse) {
+  const ScenarioRun run =
+      runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_eq42",
+                  "--set controller.params.tasks.feet.admittance.null_space=false"
+                  " --set controller.params.tasks.hands.admittance.null_space=false");
+  ASSERT_EQ(run.exit_code, 0) << run.output;  // no fall, the plan finishes, final CoM <= 3 cm
+  EXPECT_FALSE(run.summary["fell"].get<bool>());
+  EXPECT_LE(run.metric("plan_time_left"), 0.05);
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.02);  // 1.53 cm
+  const RunLog log = run.log();
+  const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
+  EXPECT_GT(m.figures.worst_palm_error, 0.045);  // 0.052
+  EXPECT_LT(m.figures.worst_palm_error, 0.065);
+  EXPECT_GE(palmRatioRms(log, "right_palm"), 0.03);  // 0.034 (eq. 45: 0.022)
+  std::printf("eq. 42: final CoM %.4f m, worst palm hold %.4f, right palm RMS %.4f\n",
+              run.metric("final_com_error_xy"), m.figures.worst_palm_error,
+              palmRatioRms(log, "right_palm"));
+}
+
+// Issue 11.7 on JVRC-1: the 0.1 s waist pushes of the issue, 100 N either way sideways and 80 N
+// forward, at 15 s (the second cycle's LH move, one-hand support RF-LF-RH), with the robot
+// config's sensing, seed 1: each finishes with the issue's criteria (the palms within 0.038 of
+// sigma_z; their creep is the unpushed walk's, which happens before 15 s). One test per push, so
+// that ctest runs them in parallel.
+void expectJvrcSurvivesTheWaistPush(const std::string& force, double final_com_bound) {
+  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_push",
+                                      "--push base_link,15.0,0.1," + force);
+  expectFiguresWithin(expectTheWalkSucceeds(run, "jvrc1.yaml", Slip::kMeasuredOnly),
+                      {final_com_bound, 0.045, 0.3, 0.018});
+}
+
+TEST(MultiContactWalkSlow, JvrcSurvivesA100NewtonPushToTheLeftMidWalk) {
+  expectJvrcSurvivesTheWaistPush("0,100,0", 0.012);  // final CoM 0.78 cm
+}
+
+TEST(MultiContactWalkSlow, JvrcSurvivesA100NewtonPushToTheRightMidWalk) {
+  expectJvrcSurvivesTheWaistPush("0,-100,0", 0.022);  // 1.72 cm
+}
+
+TEST(MultiContactWalkSlow, JvrcSurvivesAn80NewtonForwardPushMidWalk) {
+  expectJvrcSurvivesTheWaistPush("80,0,0", 0.02);  // 1.46 cm
 }
 
 // JVRC-1's drives' reflected rotor inertia (the robot config's `armature:`, AIST's values; off by

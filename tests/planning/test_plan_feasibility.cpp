@@ -3,6 +3,7 @@
 // (checked here independently of the LP), and the figures docs/control.md states: on the paper's
 // 45° plates no internal force lets TALOS's 8 N·m wrists carry Table 3's ratios, on the level
 // plates of multi_contact_level.yaml even the force-distribution task's own wrenches fit.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -228,6 +229,33 @@ TEST(PlanFeasibility, JvrcFingertipPalmsOnThe80CentimetrePlatesLockTheForwardLea
     EXPECT_GT(high.phases[static_cast<std::size_t>(k)].com_mobility.x(), 0.078) << k;
     EXPECT_GT(talos.phases[static_cast<std::size_t>(k)].com_mobility.x(), 0.095) << k;
   }
+}
+
+// Issue 11.2's per-phase feasibility of the shipped JVRC-1 45° walk
+// (config/scenarios/jvrc1/multi_contact_walk.yaml, plan jvrc1_multi_contact_high.yaml; Figure 10:
+// docs/figures/jvrc1_plan_feasibility.png from `mcid cfr --plan … --robot config/robots/jvrc1.yaml
+// --limit-margin 0.1 --png F`): the stance IK reaches every one of its 28 phases; at the plan's
+// own wrenches (eq. 11's sigma ⊙ f_0) no joint needs more than 0.62 of its rating (the knees, in
+// the one-foot phases), the wrists at most 0.152; and the planned CoM stays >= 0.09 m inside the
+// torque-limited feasible region in every phase.
+TEST(PlanFeasibility, JvrcShipped45DegreeWalkIsFeasibleInEveryPhase) {
+  const Analysis a("jvrc1_multi_contact_high.yaml", 28, "jvrc1.yaml");
+  ASSERT_EQ(a.phases.size(), 28u);
+  double worst_planned = 0.0, worst_wrist = 0.0, smallest_margin = 1.0;
+  for (const auto& p : a.phases) {
+    EXPECT_TRUE(p.reached) << "phase " << p.phase << ": " << p.ik_error;
+    EXPECT_TRUE(p.planned_in_pyramids) << "phase " << p.phase;
+    worst_planned = std::max(worst_planned, p.planned.worst_ratio);
+    smallest_margin = std::min(smallest_margin, p.com_margin);
+    for (int j = 0; j < a.model.jointCount(); ++j)
+      if (a.model.jointNames()[j].find("WRIST") != std::string::npos)
+        worst_wrist =
+            std::max(worst_wrist, std::abs(p.planned.torque[j]) / a.model.effortLimits()[j]);
+  }
+  EXPECT_LT(worst_planned, 0.65);  // 0.62, L_KNEE
+  EXPECT_GT(worst_planned, 0.55);
+  EXPECT_LT(worst_wrist, 0.17);       // 0.152
+  EXPECT_GT(smallest_margin, 0.085);  // 0.091 (phase 0, feet only)
 }
 
 TEST(PlanFeasibility, RejectsAPlanContactTheRobotDoesNotHave) {

@@ -1,44 +1,61 @@
-# Section 5.2's multi-contact locomotion on JVRC-1: sideways along the guardrail with both palms on
-# the plates slanted at 45° (config/worlds/jvrc1/guardrail.yaml), LF → LH → RH → RF three times,
-# 2.5 s cycles of 1.0 s quadruple then 1.5 s triple support, Table 3's ratios
-# (config/plans/jvrc1_multi_contact.yaml, written by planning/scripts/multi_contact_plan.py), with
-# the paper's whole-body controller (multi-contact preset: Table 2, K = 20 diag(M)), joint friction
-# (eq. 50), compliant soles and palms and the robot config's sensor noise. It starts from the
-# quadruple-support stance of stand_multi_contact.yaml (the plan's first phase, the hands' reach,
-# is skipped). Why JVRC-1 and not TALOS: docs/control.md, "Section 5.2: per-phase feasibility".
-# EXPERIMENTAL — does not succeed yet: falls at 7.05 s with the robot config's sensing (11.6 s on
-# the ideal plant, 7.2 s there on the unpadded plates; the lean onto the hands is not realised,
-# docs/control.md, "JVRC-1 on the 45° plates: the closed chain's CoM mobility"; the plates 0.10 m
-# higher: multi_contact_walk_high.yaml). The plates are rubber-padded (mu 1.2, config/worlds/jvrc1/guardrail_padded.yaml; the plan's palm pyramids
-# likewise): a vertical palm force on a 45° plate is on the edge of a mu = 1 cone. What is open:
-# docs/control.md, "Section 5.2 on the 45° plates"; the test is
-# MultiContactWalkSlow.DISABLED_JvrcWalksOnThe45DegreePlates.
+# Section 5.2's multi-contact locomotion on JVRC-1 (issue 11's done-when on the second robot:
+# TALOS's 8 N·m wrists cannot carry the 45° plates, docs/control.md "Section 5.2 on the 45° plates"):
+# sideways along the guardrail with both palms on plates slanted at 45°, LF → LH → RH → RF three
+# times, 2.5 s cycles of 1.0 s quadruple then 1.5 s triple support, Table 3's ratios
+# (config/plans/jvrc1_multi_contact_high.yaml, written by planning/scripts/multi_contact_plan.py),
+# the multi-contact preset (Table 2, K = 20 diag(M), section 5's anti-windup), Table 1's joint
+# friction, compliant soles and palms, the robot config's sensor noise, latency and model error.
+# It starts from the quadruple-support stance (the plan's first phase, the hands' reach, is skipped).
+# What is adapted to JVRC-1, each from a measured diagnosis (docs/control.md, "Section 5.2 on the
+# 45° plates, per phase" and "JVRC-1 on the 45° plates (session 8)"):
+# - the scenario: the plates at 0.90 m instead of 0.80 m (multi_contact_walk_low.yaml): at 0.80 m
+#   the four-contact chain nearly locks the CoM's forward lean (CoM mobility 0.041 against 0.082),
+#   and rubber-padded (mu 1.2, in the world and the plan's palm pyramids): a vertical palm force on
+#   a 45° plate is on the edge of a mu = 1 cone;
+# (1) JVRC-1's drives' reflected rotor inertia ON (the robot config's `armature:`, AIST's values;
+#     the robot config ships it off until every JVRC-1 scenario holds with it) and the plant's
+#     solver at the 50 iterations the rotor rows need (docs/your_robot.md, "Rotor inertia"):
+#     without the rotors Table 1's wrist stiction freezes the hands' swings
+#     (JvrcWristsStickInTheHandsSwings) and this walk falls at 12.5 s (ideal plant) / 11.6 s;
+# (2) issue 11.3's prioritised solve (qp.contact_consistency hierarchical; the preset: tasks;
+#     multi_contact_walk_high.yaml: bounded_slack 0.2): the held contacts' pose and admittance
+#     tasks first, the rest with their accelerations kept. With the rows of bounded_slack the
+#     palm carrying 0.30 alone turns 1.3-1.9 rad about the plate normal (its F/T CoP on one
+#     fingertip, 3.5 cm off the wrist yaw axis, the along-slope friction force's lever swings the
+#     hand about that axis) and slides 4-20 cm down the plate; first in the prioritised solve, the
+#     palms turn <= 0.1 rad and the walk finishes;
+# (3) the hands' local CoP at 1e4 (Table 2: 10), as multi_contact_walk_high.yaml: at 10 the QP
+#     puts a fingertip palm's CoP on its polygon's edge (JvrcPalmTorsionIsTheWristYawFriction).
+# Outcome and its tests: docs/control.md and the README's JVRC-1 table
+# (MultiContactWalkSlow.JvrcWalksOnThe45DegreePlates and the tests next to it).
 name: jvrc1_multi_contact_walk
 robot: ../../robots/jvrc1.yaml
-world: ../../worlds/jvrc1/guardrail_padded.yaml
+world: ../../worlds/jvrc1/guardrail_padded_high.yaml
 controller:
   type: wbc
   preset: multi_contact
   params:
-    # Issue 10.5's centroidal re-plan off, as in JVRC-1's presets: TALOS's multi-contact preset
-    # (used here) re-plans since session 7, and with it multi_contact_walk_high.yaml falls at
-    # 19.3 s instead of 24.7 s on the ideal plant (not diagnosed; docs/control.md).
+    # Issue 10.5's centroidal re-plan off, as in JVRC-1's presets and multi_contact_walk_high.yaml.
     transitions: {centroidal_replan: {enabled: false}}
     tasks:
       base: {orientation: start}
       chest: {orientation: start, frame: WAIST_R_S}   # JVRC-1's chest link
-  plan: ../../plans/jvrc1_multi_contact.yaml
+      hands: {local_cop: {weight: 1.0e4}}   # change (3) above
+    qp: {contact_consistency: hierarchical}   # change (2) above
+  plan: ../../plans/jvrc1_multi_contact_high.yaml
   plan_first_phase: 1
-duration: 34.0   # the plan from its second phase: 33.5 s
+duration: 36.0   # the plan from its second phase: 33.5 s, and the plan clock's holds (1.4 s, seed 1)
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1
+armature: {enabled: true}          # change (1) above
+plant: {solver_iterations: 50}     # what the rotor rows need (docs/your_robot.md)
 initial_state:
   base_xy: [-0.036, 0.0]   # the soles' centres at x = 0
   posture: {L_SHOULDER_P: -0.5, R_SHOULDER_P: -0.5, L_ELBOW_P: -0.25, R_ELBOW_P: -0.25}
   surface_poses:
-    - {surface: left_palm, position: [0.40, 0.23, 0.80], rpy: [0, -0.785398163397, 0]}
-    - {surface: right_palm, position: [0.40, -0.23, 0.80], rpy: [0, -0.785398163397, 0]}
-  com_xy: [0.08, 0.0]
+    - {surface: left_palm, position: [0.40, 0.23, 0.90], rpy: [0, -0.785398163397, 0]}
+    - {surface: right_palm, position: [0.40, -0.23, 0.90], rpy: [0, -0.785398163397, 0]}
+  com_xy: [0.08, 0.0]   # the plan's CoM with the hands placed; reached symmetric (WAIST_Y 0, base yaw 0)
 sensors:
   ft_weight_compensation: true
 fall: {min_base_height: 0.5, link_contact: true}

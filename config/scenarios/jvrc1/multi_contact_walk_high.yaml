@@ -1,4 +1,4 @@
-# config/scenarios/jvrc1/multi_contact_walk.yaml with the plates 0.10 m higher (z 0.90 m,
+# config/scenarios/jvrc1/multi_contact_walk_low.yaml with the plates 0.10 m higher (z 0.90 m,
 # config/worlds/jvrc1/guardrail_padded_high.yaml, config/plans/jvrc1_multi_contact_high.yaml):
 # everything else as that scenario. EXPERIMENTAL — does not succeed. Why the plates move up: at
 # 0.80 m the stance IK reaches the plates with nearly straight arms and, for the plan's start CoM,
