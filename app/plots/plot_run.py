@@ -147,7 +147,8 @@ def contact_names(header):
 
 
 def plot_zmp_com(header, c, out):
-    """Figure 7: desired / reference / QP / estimated ZMP, desired / estimated (and true) CoM."""
+    """Figure 7 (13 with palms): desired / reference / QP / estimated ZMP, desired / estimated (and
+    true) CoM."""
     if "zmp_des_x" not in c:
         return None
     t = c["time"]
@@ -171,8 +172,14 @@ def plot_zmp_com(header, c, out):
         ax.set_ylabel(axis + " (m)")
     axes[0].legend(loc="best", ncol=4, fontsize=8)
     axes[1].set_xlabel("time (s)")
-    fig.suptitle("ZMP and CoM (Figure 7; 8 in the scaffold, 9 on the uneven floor; "
-                 "yellow: unexpected contacts)" if "unexpected_links" in c else "ZMP and CoM (Figure 7)")
+    if len(contact_names(header)) > 2:  # soles and palms: section 5.2's walk
+        title = "ZMP and CoM (Figure 13, multi-contact)"
+    elif "unexpected_links" in c:
+        title = ("ZMP and CoM (Figure 7; 8 in the scaffold, 9 on the uneven floor; "
+                 "yellow: unexpected contacts)")
+    else:
+        title = "ZMP and CoM (Figure 7)"
+    fig.suptitle(title)
     fig.tight_layout()
     return save(fig, out, "zmp_com.png")
 

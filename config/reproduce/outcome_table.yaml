@@ -33,6 +33,11 @@ rows:
     scenario: ../scenarios/multi_contact_walk_level.yaml
     paper: {success: true, outcome: "walks the three cycles (Figs. 11-13)"}
     figures: {13: zmp_com.png, 17: contact_forces.png, 19: ratios.png}
+  - id: multi_contact_jvrc1
+    section: "5.2"
+    description: "the same walk on the paper's 45° plates, on JVRC-1 (100 N·m wrists; plates at 0.90 m, padded, its rotor inertia, the prioritised solve: docs/control.md, \"JVRC-1's 45° walk, shipped\")"
+    scenario: ../scenarios/jvrc1/multi_contact_walk.yaml
+    paper: {success: true, outcome: "walks the three cycles (Figs. 11-13)"}
   # --- 5.3.1: anti-windup off, K = 0.2 and 2.0 diag(M) ----------------------------------------
   - id: flat_no_antiwindup_l0_2
     section: "5.3.1 b"
@@ -114,6 +119,13 @@ rows:
            controller.params.tasks.hands.admittance.null_space=false]
     paper: {success: false, outcome: "internal forces disrupt the force distribution: ratios and forces tracked worse (Figs. 18, 20)"}
     figures: {18: contact_forces.png, 20: ratios.png}
+  - id: multi_contact_jvrc1_original_admittance
+    section: "5.3.2 b"
+    description: "multi-contact walk on the 45° plates (JVRC-1), original admittance (eq. 42)"
+    scenario: ../scenarios/jvrc1/multi_contact_walk.yaml
+    sets: [controller.params.tasks.feet.admittance.null_space=false,
+           controller.params.tasks.hands.admittance.null_space=false]
+    paper: {success: false, outcome: "internal forces disrupt the force distribution: ratios and forces tracked worse (Figs. 18, 20)"}
 # Figure 10: the CoM feasible regions along the multi-contact plan (`mcid cfr --plan`).
 cfr_figures:
   - {figure: 10, plan: ../plans/multi_contact.yaml, quick: false}
