@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mcid/control/contact_set.hpp"
+#include "mcid/core/errors.hpp"
 
 namespace mcid {
 
@@ -18,7 +19,11 @@ AdmittanceTask::AdmittanceTask(const ContactSet& contacts,
            params.weight,
            params.mask),
       params_(params),
-      contact_(contact) {}
+      contact_(contact) {
+  MCID_THROW_UNLESS(params.tangential_force_scale >= 0.0, InputError,
+                    "admittance: tangential_force_scale must be >= 0, got ",
+                    params.tangential_force_scale);
+}
 
 void AdmittanceTask::reset() {
   has_previous_ = false;
@@ -59,6 +64,13 @@ double AdmittanceTask::compute(const TaskContext& ctx) {
   previous_error_ = error_;
   has_previous_ = true;
   acc_.head<3>() = -params_.force.kp * error_.head<3>() - params_.force.kd * error_rate_.head<3>();
+  if (params_.tangential_force_scale != 1.0) {
+    // The diagonal gain in the surface frame: tangential components scaled, the normal kept.
+    const Eigen::Matrix3d& R = s.surface_pose.rotation;
+    Eigen::Vector3d local = R.transpose() * acc_.head<3>();
+    local.head<2>() *= params_.tangential_force_scale;
+    acc_.head<3>() = R * local;
+  }
   acc_.tail<3>() =
       -params_.moment.kp * error_.tail<3>() - params_.moment.kd * error_rate_.tail<3>();
   A() = s.J;  // eq. 46 with the link's (anchor's) Jacobian

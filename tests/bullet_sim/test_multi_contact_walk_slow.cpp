@@ -645,37 +645,24 @@ TEST(MultiContactWalkSlow, JvrcWristsStickInTheHandsSwings) {
   EXPECT_LT(without.end_error, 0.03);
 }
 
-// The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback, with the tests' no-slip
-// criterion (OPEN, disabled until it passes): the shipped jvrc1/multi_contact_walk.yaml, on the
-// 0.90 m plates (at 0.80 m the four-contact chain nearly locks the CoM's forward lean,
-// docs/control.md "the closed chain's CoM mobility") with JVRC-1's rotor inertia and the
-// prioritised solve (docs/control.md, "JVRC-1 on the 45° plates (session 8)"). With the robot
-// config's sensing, seed 1 meets every criterion of the issue
-// (JvrcMeetsTheIssuesCriteriaOnThe45DegreePlates below) but not this one: the palms creep 1.2-1.5
-// cm down their plates and the left sole lands 1.0 cm from where its support began (criterion 1
-// cm); seed 2's worst palm hold is 0.054 off its sigma_z, seed 4 falls at 31.8 s. History: the
-// session-6 scenario (jvrc1/multi_contact_walk_high.yaml, bounded_slack rows) falls at 24.7 s on
-// the ideal plant, 18.9 s with the rotors (the palm carrying 0.30 alone turns about the plate
-// normal and slides off).
-TEST(MultiContactWalkSlow, DISABLED_JvrcWalksOnThe45DegreePlates) {
-  const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact");
-  expectTheWalkSucceeds(run, "jvrc1.yaml");
-}
-
-// Issue 11's done-when on JVRC-1 (TALOS's wrists cannot carry the 45° plates), seed 1 with the
-// robot config's sensing (docs/control.md, "JVRC-1's 45° walk, shipped"): the shipped scenario,
-// the 0.90 m plates, JVRC-1's rotor inertia and the prioritised solve, meets the issue's five
-// criteria: the plan finishes, the final CoM is 1.8 cm from the plan, each palm's measured sigma_z
-// is within 0.038 of the plan's in every quadruple hold, no measurement-check trip, the joints stay
-// <= 0.22 of their speed limits; and no palm turns about its plate normal by more than 0.1 rad
-// (2.3-2.5 rad with the bounded_slack rows). The tests' own no-slip criterion (1 cm) is not met
-// (open, DISABLED_JvrcWalksOnThe45DegreePlates above): the palms creep 11.7 / 14.8 mm down their
-// plates, the left sole moves 10.4 mm (it is ramped in 2 cm above the floor: the LF swing ends
-// short of its target at the leg's reach); asserted near their values so that a change shows.
-TEST(MultiContactWalkSlow, JvrcMeetsTheIssuesCriteriaOnThe45DegreePlates) {
+// The same on JVRC-1 (wrists rated 100 N·m), the issue's fallback (TALOS's wrists cannot carry the
+// 45° plates), with the tests' own no-slip criterion, seed 1 with the robot config's sensing: the
+// shipped jvrc1/multi_contact_walk.yaml, on the 0.90 m plates (at 0.80 m the four-contact chain
+// nearly locks the CoM's forward lean, docs/control.md "the closed chain's CoM mobility") with
+// JVRC-1's rotor inertia and the prioritised solve (docs/control.md, "JVRC-1 on the 45° plates
+// (session 8)"), and since session 9 the base yaw from the gyro, the hands' normal force
+// admittance x10 in the plate's frame and the plan walking 5 cm lower (docs/control.md, "JVRC-1's
+// 45° walk: where the palms' creep comes from"). It meets the issue's five criteria and the
+// no-slip one: the plan finishes, the final CoM is 1.23 cm from the plan, each palm's measured
+// sigma_z is within 0.026 of the plan's in every quadruple hold, no measurement-check trip, the
+// joints stay <= 0.15 of their speed limits, no contact moves more than 7.0 mm within a support
+// episode (before session 9: the palms 14.8 / 11.7 mm, the left sole 10.4 mm), and no palm turns
+// about its plate normal by more than 0.1 rad (2.3-2.5 rad with the bounded_slack rows). Seeds 2-6
+// in the docs.
+TEST(MultiContactWalkSlow, JvrcWalksOnThe45DegreePlates) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_s1");
-  const WalkFigures f = expectTheWalkSucceeds(run, "jvrc1.yaml", Slip::kMeasuredOnly);
-  expectFiguresWithin(f, {0.025, 0.045, 0.3, 0.018});  // 1.8 cm, 0.038, 0.22, 14.8 mm
+  const WalkFigures f = expectTheWalkSucceeds(run, "jvrc1.yaml");
+  expectFiguresWithin(f, {0.017, 0.032, 0.2, 0.0085});  // 1.23 cm, 0.026, 0.15, 7.0 mm
   if (run.exit_code != 0) return;
   const RunLog log = run.log();
   // The palms stay put about their normals: each palm's rotation about its own normal since t = 0
@@ -697,8 +684,8 @@ TEST(MultiContactWalkSlow, JvrcMeetsTheIssuesCriteriaOnThe45DegreePlates) {
   }
   EXPECT_LT(worst_turn, 0.12);  // 0.096 rad (2.3-2.5 rad with the bounded_slack rows)
   const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
-  EXPECT_GT(m.slip.at("left_palm"), 0.01);            // open: the palms creep (criterion 1 cm)
-  EXPECT_LE(palmRatioRms(log, "right_palm"), 0.025);  // 0.022 (eq. 42: 0.034, below)
+  EXPECT_LE(palmRatioRms(log, "left_palm"), 0.022);   // 0.019 (eq. 42: 0.026, below)
+  EXPECT_LE(palmRatioRms(log, "right_palm"), 0.017);  // 0.013 (eq. 42: 0.015)
   std::printf("palms turn <= %.3f rad, slips: ", worst_turn);
   for (const auto& [contact, slip] : m.slip) std::printf("%s %.4f ", contact.c_str(), slip);
   std::printf("\n");
@@ -707,9 +694,11 @@ TEST(MultiContactWalkSlow, JvrcMeetsTheIssuesCriteriaOnThe45DegreePlates) {
 // Issue 11.6's ablation on JVRC-1: the same walk with eq. 42's admittance instead of eq. 45's
 // null-space form (`null_space: false` on the feet and hands), seed 1, the robot config's sensing.
 // The paper found that it fails earlier and tracks the ratios worse. Measured: it does not fail
-// earlier (the plan finishes, final CoM 1.53 cm against 1.81 cm), and it tracks the palms' ratios
-// worse: the worst quadruple hold is 0.052 off sigma_z (the issue's criterion 0.05; eq. 45: 0.038),
-// the right palm's RMS 0.034 against 0.022 (docs/figures/jvrc1_multi_contact_forces.png).
+// earlier (the plan finishes, final CoM 1.52 cm against 1.23 cm), and it tracks the palms' ratios
+// worse: the worst quadruple hold is 0.035 off sigma_z (eq. 45: 0.026), the left palm's RMS 0.026
+// against 0.019, the right's 0.015 against 0.013 (docs/figures/jvrc1_multi_contact_forces.png).
+// Before session 9's changes against the creep (docs/control.md) eq. 42's worst hold was 0.052,
+// outside the issue's 0.05, against eq. 45's 0.038.
 TEST(MultiContactWalkSlow, JvrcWithEq42sAdmittanceThePalmsTrackTheirRatiosWorse) {
   const ScenarioRun run =
       runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_eq42",
@@ -718,39 +707,39 @@ TEST(MultiContactWalkSlow, JvrcWithEq42sAdmittanceThePalmsTrackTheirRatiosWorse)
   ASSERT_EQ(run.exit_code, 0) << run.output;  // no fall, the plan finishes, final CoM <= 3 cm
   EXPECT_FALSE(run.summary["fell"].get<bool>());
   EXPECT_LE(run.metric("plan_time_left"), 0.05);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.02);  // 1.53 cm
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.02);  // 1.52 cm
   const RunLog log = run.log();
   const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
-  EXPECT_GT(m.figures.worst_palm_error, 0.045);  // 0.052
-  EXPECT_LT(m.figures.worst_palm_error, 0.065);
-  EXPECT_GE(palmRatioRms(log, "right_palm"), 0.03);  // 0.034 (eq. 45: 0.022)
-  std::printf("eq. 42: final CoM %.4f m, worst palm hold %.4f, right palm RMS %.4f\n",
+  EXPECT_GT(m.figures.worst_palm_error, 0.03);  // 0.035 (eq. 45: 0.026)
+  EXPECT_LT(m.figures.worst_palm_error, 0.045);
+  EXPECT_GE(palmRatioRms(log, "left_palm"), 0.023);  // 0.026 (eq. 45: 0.019)
+  std::printf("eq. 42: final CoM %.4f m, worst palm hold %.4f, palm RMS left %.4f right %.4f\n",
               run.metric("final_com_error_xy"), m.figures.worst_palm_error,
-              palmRatioRms(log, "right_palm"));
+              palmRatioRms(log, "left_palm"), palmRatioRms(log, "right_palm"));
 }
 
 // Issue 11.7 on JVRC-1: the 0.1 s waist pushes of the issue, 100 N either way sideways and 80 N
 // forward, at 15 s (the second cycle's LH move, one-hand support RF-LF-RH), with the robot
-// config's sensing, seed 1: each finishes with the issue's criteria (the palms within 0.038 of
-// sigma_z; their creep is the unpushed walk's, which happens before 15 s). One test per push, so
-// that ctest runs them in parallel.
+// config's sensing, seed 1: each finishes with the issue's criteria and the tests' no-slip one
+// (the palms within 0.029 of sigma_z, no contact moving more than 7.8 mm in a support episode).
+// One test per push, so that ctest runs them in parallel.
 void expectJvrcSurvivesTheWaistPush(const std::string& force, double final_com_bound) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_push",
                                       "--push base_link,15.0,0.1," + force);
-  expectFiguresWithin(expectTheWalkSucceeds(run, "jvrc1.yaml", Slip::kMeasuredOnly),
-                      {final_com_bound, 0.045, 0.3, 0.018});
+  expectFiguresWithin(expectTheWalkSucceeds(run, "jvrc1.yaml"),
+                      {final_com_bound, 0.032, 0.2, 0.0085});
 }
 
 TEST(MultiContactWalkSlow, JvrcSurvivesA100NewtonPushToTheLeftMidWalk) {
-  expectJvrcSurvivesTheWaistPush("0,100,0", 0.012);  // final CoM 0.78 cm
+  expectJvrcSurvivesTheWaistPush("0,100,0", 0.015);  // final CoM 1.09 cm
 }
 
 TEST(MultiContactWalkSlow, JvrcSurvivesA100NewtonPushToTheRightMidWalk) {
-  expectJvrcSurvivesTheWaistPush("0,-100,0", 0.022);  // 1.72 cm
+  expectJvrcSurvivesTheWaistPush("0,-100,0", 0.021);  // 1.63 cm
 }
 
 TEST(MultiContactWalkSlow, JvrcSurvivesAn80NewtonForwardPushMidWalk) {
-  expectJvrcSurvivesTheWaistPush("80,0,0", 0.02);  // 1.46 cm
+  expectJvrcSurvivesTheWaistPush("80,0,0", 0.021);  // 1.70 cm
 }
 
 // JVRC-1's drives' reflected rotor inertia (the robot config's `armature:`, AIST's values; off by

@@ -578,6 +578,36 @@ TEST_F(TaskOracle, NullSpaceAdmittanceProjectsTheForceError) {
       1e-12));
 }
 
+TEST_F(TaskOracle, AdmittanceForceGainIsDiagonalInTheSurfaceFrame) {
+  // tangential_force_scale s: K = kp R diag(s, s, 1) Rᵀ with R the surface's orientation, so that
+  // on a slanted contact the normal and the tangential force errors move the link apart.
+  SeededRng rng(23);
+  f_.randomState(rng);
+  AdmittanceTaskParams params;
+  params.force = {2.0, 0.0};
+  params.null_space = false;
+  params.tangential_force_scale = 0.1;
+  AdmittanceTask scaled(f_.contacts, 0, f_.model.nv(), params);
+  ContactState& s = f_.contacts.state(0);
+  s.enabled = true;
+  s.activation = 1.0;
+  s.surface_pose.rotation =
+      Eigen::AngleAxisd(-M_PI / 4.0, Eigen::Vector3d::UnitY()).toRotationMatrix();  // a 45° plate
+  s.wrench_reference = rng.uniformVector(6, -100, 100);
+  s.wrench_measured = rng.uniformVector(6, -100, 100);
+  scaled.update(f_.context());
+  const Eigen::Vector3d e = s.wrench_reference.head<3>() - s.wrench_measured.head<3>();
+  const Eigen::Matrix3d& R = s.surface_pose.rotation;
+  const Eigen::Vector3d expected =
+      -2.0 * R * Eigen::Vector3d(0.1, 0.1, 1.0).asDiagonal() * R.transpose() * e;
+  EXPECT_TRUE(nearAbs(scaled.accelerationObjective().head<3>(), expected, 1e-12));
+  // Along the normal the gain is the isotropic one.
+  const Eigen::Vector3d n = R.col(2);
+  EXPECT_NEAR(n.dot(scaled.accelerationObjective().head<3>()), -2.0 * n.dot(e), 1e-12);
+  params.tangential_force_scale = -1.0;
+  EXPECT_THROW(AdmittanceTask(f_.contacts, 0, f_.model.nv(), params), InputError);
+}
+
 TEST_F(TaskOracle, ContactTasksFollowTheContactsActivation) {
   SeededRng rng(19);
   f_.randomState(rng);

@@ -5,6 +5,7 @@
 // plates of multi_contact_level.yaml even the force-distribution task's own wrenches fit.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -232,14 +233,16 @@ TEST(PlanFeasibility, JvrcFingertipPalmsOnThe80CentimetrePlatesLockTheForwardLea
 }
 
 // Issue 11.2's per-phase feasibility of the shipped JVRC-1 45° walk
-// (config/scenarios/jvrc1/multi_contact_walk.yaml, plan jvrc1_multi_contact_high.yaml; Figure 10:
-// docs/figures/jvrc1_plan_feasibility.png from `mcid cfr --plan … --robot config/robots/jvrc1.yaml
-// --limit-margin 0.1 --png F`): the stance IK reaches every one of its 28 phases; at the plan's
-// own wrenches (eq. 11's sigma ⊙ f_0) no joint needs more than 0.62 of its rating (the knees, in
-// the one-foot phases), the wrists at most 0.152; and the planned CoM stays >= 0.09 m inside the
-// torque-limited feasible region in every phase.
+// (config/scenarios/jvrc1/multi_contact_walk.yaml, since session 9 plan
+// jvrc1_multi_contact_high_walk075.yaml: jvrc1_multi_contact_high.yaml walking with the CoM 5 cm
+// lower; Figure 10: docs/figures/jvrc1_plan_feasibility.png from `mcid cfr --plan … --robot
+// config/robots/jvrc1.yaml --limit-margin 0.1 --png F`): the stance IK reaches every one of its 28
+// phases; at the plan's own wrenches (eq. 11's sigma ⊙ f_0) no joint needs more than 0.63 of its
+// rating (the knees, in the one-foot phases; 0.62 at the stance's height), the wrists at most
+// 0.153; and the planned CoM stays >= 0.09 m inside the torque-limited feasible region in every
+// phase.
 TEST(PlanFeasibility, JvrcShipped45DegreeWalkIsFeasibleInEveryPhase) {
-  const Analysis a("jvrc1_multi_contact_high.yaml", 28, "jvrc1.yaml");
+  const Analysis a("jvrc1_multi_contact_high_walk075.yaml", 28, "jvrc1.yaml");
   ASSERT_EQ(a.phases.size(), 28u);
   double worst_planned = 0.0, worst_wrist = 0.0, smallest_margin = 1.0;
   for (const auto& p : a.phases) {
@@ -252,10 +255,12 @@ TEST(PlanFeasibility, JvrcShipped45DegreeWalkIsFeasibleInEveryPhase) {
         worst_wrist =
             std::max(worst_wrist, std::abs(p.planned.torque[j]) / a.model.effortLimits()[j]);
   }
-  EXPECT_LT(worst_planned, 0.65);  // 0.62, L_KNEE
+  EXPECT_LT(worst_planned, 0.66);  // 0.63, L_KNEE
   EXPECT_GT(worst_planned, 0.55);
-  EXPECT_LT(worst_wrist, 0.17);       // 0.152
+  EXPECT_LT(worst_wrist, 0.17);       // 0.153
   EXPECT_GT(smallest_margin, 0.085);  // 0.091 (phase 0, feet only)
+  std::printf("worst planned %.3f, wrists %.3f, CoM margin %.3f m\n", worst_planned, worst_wrist,
+              smallest_margin);
 }
 
 TEST(PlanFeasibility, RejectsAPlanContactTheRobotDoesNotHave) {

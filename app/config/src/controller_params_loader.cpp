@@ -52,7 +52,8 @@ void readContactLink(const YamlNode& n, ContactLinkParams& p) {
   p.support_target = n.getEnum("support_target", p.support_target);
   if (n.has("admittance")) {
     const YamlNode a = n["admittance"];
-    a.allowOnly({"null_space", "force", "moment", "weight", "mask", "derivative_cutoff_hz"});
+    a.allowOnly({"null_space", "force", "moment", "weight", "mask", "derivative_cutoff_hz",
+                 "tangential_force_scale"});
     p.admittance.null_space = a.getBool("null_space", p.admittance.null_space);
     if (a.has("force")) readGains(a["force"], p.admittance.force);
     if (a.has("moment")) readGains(a["moment"], p.admittance.moment);
@@ -60,6 +61,8 @@ void readContactLink(const YamlNode& n, ContactLinkParams& p) {
     readMask<6>(a, p.admittance.mask);
     p.admittance.derivative_cutoff_hz =
         a.getDouble("derivative_cutoff_hz", p.admittance.derivative_cutoff_hz);
+    p.admittance.tangential_force_scale =
+        a.getDouble("tangential_force_scale", p.admittance.tangential_force_scale);
   }
   if (n.has("local_cop")) {
     const YamlNode c = n["local_cop"];

@@ -26,6 +26,22 @@
 #     palms turn <= 0.1 rad and the walk finishes;
 # (3) the hands' local CoP at 1e4 (Table 2: 10), as multi_contact_walk_high.yaml: at 10 the QP
 #     puts a fingertip palm's CoP on its polygon's edge (JvrcPalmTorsionIsTheWristYawFriction).
+# Session 9, against the palms' creep (docs/control.md, "JVRC-1's 45° walk: where the palms'
+# creep comes from"): a held palm's pose task pulls it towards its placement as the estimate sees
+# it, and the estimate is off at the palms by the tilt observer's accelerometer bias and the base's
+# unobserved yaw: 3-15 mm, into, out of or along the plate, which the pose task (kp 1000) turns into
+# normal and lateral forces the QP did not plan; a palm at 0.83 of its friction cone then slides.
+# (4) the base yaw from the gyro (estimator.yaw gyro; the paper's, and the preset's, is the plan's
+#     yaw): the plan's yaw hides the base's true yaw of -2...-16 mrad, 7 mm of lateral error at the
+#     palms 0.44 m ahead of the base; the gyro's bias drifts <= 0.7 mrad/s instead;
+# (5) the hands' force admittance gain in the plate's frame (eq. 42's diagonal K_p): 0.5 along
+#     the normal (Table 2: 0.05), 0.05 along the plate (tangential_force_scale 0.1): the normal
+#     force error then outweighs the pose task's pull on the palm off (or into) its plate; an
+#     isotropic 0.5 also moves the palm along the plate for a vertical force error (x10 isotropic:
+#     palms 8.8 / 13.8 mm), and x20 isotropic falls at 0.35 s;
+# (6) the plan walking with the CoM 5 cm lower (jvrc1_multi_contact_high_walk075.yaml, the
+#     plan's --walk-com-height 0.75): at the stance's height LF's 0.15 m outward step ends 2 cm
+#     above the floor (the leg at its reach), and its sole is ramped in while still descending.
 # Outcome and its tests: docs/control.md and the README's JVRC-1 table
 # (MultiContactWalkSlow.JvrcWalksOnThe45DegreePlates and the tests next to it).
 name: jvrc1_multi_contact_walk
@@ -40,9 +56,12 @@ controller:
     tasks:
       base: {orientation: start}
       chest: {orientation: start, frame: WAIST_R_S}   # JVRC-1's chest link
-      hands: {local_cop: {weight: 1.0e4}}   # change (3) above
+      hands:
+        local_cop: {weight: 1.0e4}   # change (3) above
+        admittance: {force: {kp: 0.5}, tangential_force_scale: 0.1}   # change (5) above
     qp: {contact_consistency: hierarchical}   # change (2) above
-  plan: ../../plans/jvrc1_multi_contact_high.yaml
+    estimator: {yaw: gyro}   # change (4) above
+  plan: ../../plans/jvrc1_multi_contact_high_walk075.yaml   # change (6) above
   plan_first_phase: 1
 duration: 36.0   # the plan from its second phase: 33.5 s, and the plan clock's holds (1.4 s, seed 1)
 rates: {plant_hz: 1000, control_hz: 1000}

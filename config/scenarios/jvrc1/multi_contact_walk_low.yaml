@@ -13,8 +13,8 @@
 # docs/control.md, "JVRC-1 on the 45° plates: the closed chain's CoM mobility"; the plates 0.10 m
 # higher: multi_contact_walk_high.yaml). The plates are rubber-padded (mu 1.2, config/worlds/jvrc1/guardrail_padded.yaml; the plan's palm pyramids
 # likewise): a vertical palm force on a 45° plate is on the edge of a mu = 1 cone. What is open:
-# docs/control.md, "Section 5.2 on the 45° plates"; the test is
-# MultiContactWalkSlow.DISABLED_JvrcWalksOnThe45DegreePlates.
+# docs/control.md, "Section 5.2 on the 45° plates" (not run by a test; the shipped 45° walk,
+# multi_contact_walk.yaml, is MultiContactWalkSlow.JvrcWalksOnThe45DegreePlates).
 name: jvrc1_multi_contact_walk_low
 robot: ../../robots/jvrc1.yaml
 world: ../../worlds/jvrc1/guardrail_padded.yaml

@@ -66,6 +66,11 @@ struct AdmittanceTaskParams {
   double weight = 3000.0;      ///< Table 2 (bipedal feet); scaled by the contact's activation
   Vector6d mask = Vector6d::Ones();
   double derivative_cutoff_hz = 20.0;  ///< first-order filter on the wrench-error derivative
+  /// Eq. 42's diagonal force gain taken in the contact surface's frame: K = R diag(s, s, 1) Rᵀ
+  /// times force.kp (and .kd), s on the two tangential axes, 1 on the normal. 1 (default): the
+  /// isotropic gain of Table 2's single f-PD; on a slanted contact s < 1 keeps a vertical force
+  /// error from moving the link along the surface (docs/control.md, the 45° plates' creep).
+  double tangential_force_scale = 1.0;
 };
 
 /// Centroidal angular momentum task (eqs. 47–49).
