@@ -35,7 +35,7 @@ rows:
     figures: {13: zmp_com.png, 17: contact_forces.png, 19: ratios.png}
   - id: multi_contact_jvrc1
     section: "5.2"
-    description: "the same walk on the paper's 45° plates, on JVRC-1 (100 N·m wrists; plates at 0.90 m, padded, its rotor inertia, the prioritised solve: docs/control.md, \"JVRC-1's 45° walk, shipped\")"
+    description: "the same walk on the paper's 45° plates, on JVRC-1 (100 N·m wrists; what is adapted to it: the scenario's header, docs/control.md \"JVRC-1's 45° walk, shipped\")"
     scenario: ../scenarios/jvrc1/multi_contact_walk.yaml
     paper: {success: true, outcome: "walks the three cycles (Figs. 11-13)"}
   # --- 5.3.1: anti-windup off, K = 0.2 and 2.0 diag(M) ----------------------------------------
