@@ -131,6 +131,25 @@ Hold lateTouchdownHold(const std::vector<Tick>& ticks) {
   return h;
 }
 
+// The right foot's sensed contact when it touches 0.15 s after its planned landing (2.7 s): as the
+// plan has it, but not from its lift-off (before 2.0 s) until 2.85 s.
+bool landsLate(double wall, bool on_time) { return on_time && (wall < 2.0 || wall >= 2.85); }
+
+// Every contact sensed as the plan has it.
+bool onPlan(double, bool on_time) { return on_time; }
+
+// From tick `from` on, the reference's CoM and DCM are back on the plan's (within 3 mm).
+void expectBackOnThePlanFrom(const std::vector<Tick>& ticks, std::size_t from) {
+  const auto [com, dcm] = distanceToPlan(ticks, from, ticks.size());
+  EXPECT_LE(com, 3e-3);
+  EXPECT_LE(dcm, 3e-3);
+}
+
+// On time the reference's DCM is the plan's (within the pendulum's discretisation, 1 mm).
+void expectOnTimeThePlan(const std::vector<Tick>& ticks) {
+  EXPECT_LE(distanceToPlan(ticks, 0, ticks.size()).second, 1e-3);
+}
+
 void expectConsistent(const Consistency& c) {
   // A reference whose finite differences are its derivatives to the integration's O(dt).
   EXPECT_LE(c.velocity, 2e-4);
@@ -142,8 +161,7 @@ void expectConsistent(const Consistency& c) {
 }
 
 TEST_F(CentroidalReplanTest, OnTimeTheReferenceIsThePlan) {
-  const auto on_plan = [](double, bool on_time) { return on_time; };
-  const std::vector<Tick> ticks = run(true, 4.0, on_plan);
+  const std::vector<Tick> ticks = run(true, 4.0, onPlan);
   for (const Tick& t : ticks) ASSERT_NEAR(t.rate, 1.0, 1e-9);
   // Within the pendulum's discretisation of the plan's 5 ms samples (0.5 mm measured).
   const auto [com, dcm] = distanceToPlan(ticks, 0, ticks.size());
@@ -154,10 +172,7 @@ TEST_F(CentroidalReplanTest, OnTimeTheReferenceIsThePlan) {
 
 // The right foot touches 0.15 s after its planned landing (2.7 s): the clock holds 0.15 s.
 TEST_F(CentroidalReplanTest, ALateTouchdownKeepsTheReferenceConsistentAndRejoinsThePlan) {
-  const auto late = [](double wall, bool on_time) {
-    return on_time && (wall < 2.0 || wall >= 2.85);
-  };
-  const std::vector<Tick> ticks = run(true, 5.0, late);
+  const std::vector<Tick> ticks = run(true, 5.0, landsLate);
   const auto [hold, resume] = lateTouchdownHold(ticks);
   ASSERT_LT(resume, ticks.size());
   EXPECT_NEAR(ticks[resume].wall - ticks[hold].wall, 0.15, 2e-3);
@@ -188,7 +203,7 @@ TEST_F(CentroidalReplanTest, ALateTouchdownKeepsTheReferenceConsistentAndRejoins
 
   // Today's reference (the plan sampled at plan time) fails the check during the hold: its CoM
   // stops while its velocity keeps the plan's value.
-  const std::vector<Tick> sampled = run(false, 3.0, late);
+  const std::vector<Tick> sampled = run(false, 3.0, landsLate);
   const Consistency c = consistency(sampled, hold - 5, resume + 5);
   EXPECT_GT(c.velocity, 0.1);
 }
@@ -197,14 +212,11 @@ TEST_F(CentroidalReplanTest, ALateTouchdownKeepsTheReferenceConsistentAndRejoins
 // (shrunk by the margin), where the constant bound alone lets it leave the sole; the reference
 // stays consistent and rejoins the plan, and on time it is still the plan.
 TEST_F(CentroidalReplanTest, WithTheSupportBoundTheZmpStaysInTheStanceSoleThroughAHold) {
-  const auto late = [](double wall, bool on_time) {
-    return on_time && (wall < 2.0 || wall >= 2.85);
-  };
   CentroidalReplanSettings settings;
   settings.enabled = true;
   settings.support_bound = true;
-  const std::vector<Tick> bounded = run(settings, 5.0, late);
-  const std::vector<Tick> constant = run(true, 5.0, late);
+  const std::vector<Tick> bounded = run(settings, 5.0, landsLate);
+  const std::vector<Tick> constant = run(true, 5.0, landsLate);
   const auto [hold, resume] = lateTouchdownHold(bounded);
   ASSERT_LT(resume, bounded.size());
   double bounded_out = -1.0, constant_out = -1.0;
@@ -218,12 +230,8 @@ TEST_F(CentroidalReplanTest, WithTheSupportBoundTheZmpStaysInTheStanceSoleThroug
   EXPECT_GT(constant_out, 0.0) << "the constant bound alone kept the ZMP in the sole";
   expectConsistent(consistency(bounded, 0, bounded.size()));
   // The bounded return is slower (its DCM ran further during the hold): 2 s instead of 1.5.
-  const auto [com, dcm] = distanceToPlan(bounded, resume + 2000, bounded.size());
-  EXPECT_LE(com, 3e-3);
-  EXPECT_LE(dcm, 3e-3);
-  const auto on_plan = [](double, bool on_time) { return on_time; };
-  const std::vector<Tick> on_time = run(settings, 4.0, on_plan);
-  EXPECT_LE(distanceToPlan(on_time, 0, on_time.size()).second, 1e-3);
+  expectBackOnThePlanFrom(bounded, resume + 2000);
+  expectOnTimeThePlan(run(settings, 4.0, onPlan));
 }
 
 // With the DCM following the clock the same 0.15 s hold keeps the reference's DCM at the plan's
@@ -233,19 +241,16 @@ TEST_F(CentroidalReplanTest, WithTheSupportBoundTheZmpStaysInTheStanceSoleThroug
 // 0.015 m/s of ξ̇: the ZMP moves up to 7 mm per tick at the hold's start and the exact step holds
 // it over the tick), on the plan on time and back on it after the touchdown.
 TEST_F(CentroidalReplanTest, WithTheDcmFollowingTheClockAHoldStopsTheDcmAndTheCoMMovesOn) {
-  const auto late = [](double wall, bool on_time) {
-    return on_time && (wall < 2.0 || wall >= 2.85);
-  };
   CentroidalReplanSettings settings;
   settings.enabled = true;
   settings.dcm_follows_clock = true;
   // δ's bound large enough for the feedforward ξ̇_plan/ω (up to 0.15 m here): with the presets'
   // 0.10 m it is clipped and the DCM drifts on, more slowly (docs/control.md).
   settings.max_zmp_shift = 0.3;
-  const std::vector<Tick> ticks = run(settings, 5.0, late);
+  const std::vector<Tick> ticks = run(settings, 5.0, landsLate);
   CentroidalReplanSettings alone = settings;
   alone.dcm_follows_clock = false;
-  const std::vector<Tick> pendulum = run(alone, 5.0, late);
+  const std::vector<Tick> pendulum = run(alone, 5.0, landsLate);
 
   const auto [hold, resume] = lateTouchdownHold(ticks);
   ASSERT_LT(resume, ticks.size());
@@ -271,12 +276,8 @@ TEST_F(CentroidalReplanTest, WithTheDcmFollowingTheClockAHoldStopsTheDcmAndTheCo
               dcm_speed_late_in_hold);
   EXPECT_GT(speed_in_hold, 0.1);
   EXPECT_LE(dcm_speed_late_in_hold, 0.04);  // 0.034: the feedback taking the drift back
-  const auto [com, dcm] = distanceToPlan(ticks, resume + 1500, ticks.size());
-  EXPECT_LE(com, 3e-3);
-  EXPECT_LE(dcm, 3e-3);
-  const auto on_plan = [](double, bool on_time) { return on_time; };
-  const std::vector<Tick> on_time = run(settings, 4.0, on_plan);
-  EXPECT_LE(distanceToPlan(on_time, 0, on_time.size()).second, 1e-3);
+  expectBackOnThePlanFrom(ticks, resume + 1500);
+  expectOnTimeThePlan(run(settings, 4.0, onPlan));
 }
 
 // The right foot touches at 2.6 s, 0.1 s before its planned landing: the clock catches up the
