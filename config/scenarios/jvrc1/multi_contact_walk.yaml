@@ -2,7 +2,7 @@
 # TALOS's 8 N·m wrists cannot carry the 45° plates, docs/control.md "Section 5.2 on the 45° plates"):
 # sideways along the guardrail with both palms on plates slanted at 45°, LF → LH → RH → RF three
 # times, 2.5 s cycles of 1.0 s quadruple then 1.5 s triple support, Table 3's ratios
-# (config/plans/jvrc1_multi_contact_high.yaml, written by planning/scripts/multi_contact_plan.py),
+# (config/plans/jvrc1_multi_contact_high_walk075.yaml, by planning/scripts/multi_contact_plan.py),
 # the multi-contact preset (Table 2, K = 20 diag(M), section 5's anti-windup), Table 1's joint
 # friction, compliant soles and palms, the robot config's sensor noise, latency and model error.
 # It starts from the quadruple-support stance (the plan's first phase, the hands' reach, is skipped).
