@@ -178,12 +178,15 @@ TEST(Jvrc1ScenariosSlow, WalksTheElevenStepsWithRealisticSensing) {
 }
 
 // The entrance walk (section 5.1 c) on JVRC-1, realistic sensing, seed 1: the tiles, and the
-// shoulders on the posts (docs/your_robot.md, "The collision walks on JVRC-1").
+// shoulders on the posts (docs/your_robot.md, "The collision walks on JVRC-1"), with the
+// preset's centroidal re-plan and the ZMP modification bounded at 0.20 m (docs/your_robot.md,
+// "The entrance walk under the re-plan": at the preset's 0.10 m seeds 1-10 all fall).
 TEST(Jvrc1ScenariosSlow, EntranceWalkFinishesWhileTheShouldersMeetThePosts) {
   const ScenarioRun run =
       runScenario("jvrc1/entrance_walk.yaml", "jvrc1_entrance_walk", kRealisticSeedOne);
-  expectWalkFinished(run, 0.008, "entrance");         // README: 0.44 cm (criterion 5 cm)
-  EXPECT_GE(run.metric("unexpected_contacts"), 3.0);  // 7 episodes on the posts, from 10.1 s
+  expectWalkFinished(run, 0.008, "entrance");           // README: 0.70 cm (criterion 5 cm)
+  EXPECT_LT(run.metric("max_yaw_deviation_deg"), 2.0);  // 1.3 deg
+  EXPECT_GE(run.metric("unexpected_contacts"), 4.0);    // 6 episodes on the posts, from 10.0 s
   bool shoulder = false;
   for (const auto& hit : run.summary["unexpected_contacts"])
     shoulder |= hit["link"].get<std::string>().find("SHOULDER") != std::string::npos;

@@ -58,9 +58,9 @@ qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_it
 # clock (dcm_follows_clock): with the pendulum alone the flat walk fell at 11.6 s (ideal plant; the
 # re-planned DCM runs on through each hold, the late feet hover at the plan's floor height to the
 # hold's 0.2 s timeout, and three strike early, 2-3 cm up). With the DCM held while the clock holds
-# it finishes 0.33 cm off (0.59 with the plan-time reference). The weight shift and the entrance
-# walk keep the plan-time reference in their scenarios (docs/control.md, "JVRC-1's walk under the
-# re-plan").
+# it finishes 0.33 cm off (0.59 with the plan-time reference). The weight shift keeps the
+# plan-time reference in its scenario (docs/control.md, "JVRC-1's walk under the re-plan"); the
+# entrance walk re-plans with the ZMP modification bounded at 0.20 m (docs/your_robot.md).
 transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: true, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0, support_bound: false, support_margin: 0.01, dcm_follows_clock: true}}
 safety: {decay_time: 0.2, joint_damping: 20.0}
 measurement_check: {position_margin: 0.2, velocity_factor: 3.0, max_force: 1.0e4, max_torque: 2.0e3, max_acceleration: 200.0, max_angular_velocity: 30.0, max_time_step: 0.05}

@@ -5,9 +5,9 @@
 # widest at its shoulders, 0.595 m (`mcid clearance` on this file); the sway of the walk makes the
 # shoulders and an elbow hit the posts (the paper's Figures 5 and 6 a). Success: no fall, the
 # plan finishes, the final CoM within 5 cm of the plan, and the frame was hit.
-# Measured (realistic sensing): seed 1 finishes 0.44 cm from the plan, 7 post contacts from
-# 10.1 s; seeds 3 and 4 finish, seeds 2 and 5 fall at 12.2 and 13.8 s (docs/your_robot.md,
-# "The collision walks on JVRC-1").
+# Measured (realistic sensing): seed 1 finishes 0.70 cm from the plan, the shoulders and the right
+# elbow on the posts from 10.0 s; seeds 1-10: 8 finish, 2 and 7 fall at 11.7 and 12.7 s
+# (docs/your_robot.md, "The collision walks on JVRC-1").
 name: jvrc1_entrance_walk
 robot: ../../robots/jvrc1.yaml
 world: ../../worlds/jvrc1/entrance.yaml
@@ -21,10 +21,16 @@ controller:
     # A late landing keeps descending while the plan clock holds, as in TALOS's uneven walks
     # (config/scenarios/uneven_walk.yaml): without it JVRC-1 falls on the tiles at 8.9 s,
     # before it reaches the entrance.
-    # The plan-time centroidal reference, not the preset's re-plan (issue 10.5): with the re-plan
-    # seeds 1-5 all fall at 12.0-12.4 s (the plan-time reference: seeds 1, 3 and 4 finish;
-    # docs/control.md, "JVRC-1's walk under the re-plan"). Open.
-    transitions: {descent_speed: 0.1, centroidal_replan: {enabled: false}}
+    transitions: {descent_speed: 0.1}
+    # The preset's centroidal re-plan (issue 10.5), with the DCM balance's ZMP modification
+    # bounded at 0.20 m instead of the preset's 0.10 m (a bound of ours: eq. 34 has none).
+    # JVRC-1's soles sit 0.19 m apart, so 0.10 m cannot move the reference ZMP from the sole
+    # taking the load to the other one. After the left shoulder's hit on its post in the transfer
+    # to the left foot (10.8 s, 14 N·s) the modification sat at that bound, the right foot lifted
+    # with the DCM 1-5 cm outside the left sole, and seeds 1-10 all fell (plan-time reference: 6 of
+    # 10 finish). At 0.20 m, 8 of 10 finish with either reference (docs/your_robot.md, "The
+    # entrance walk under the re-plan").
+    dcm: {max_zmp_modification: 0.20}
 duration: 18.0
 rates: {plant_hz: 1000, control_hz: 1000}
 seed: 1
