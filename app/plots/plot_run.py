@@ -10,6 +10,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -50,6 +51,63 @@ def run_log(out):
         if os.path.exists(os.path.join(out, name)):
             return os.path.join(out, name)
     return os.path.join(out, candidates[0])
+
+
+# TALOS's soles (config/robots/talos.yaml), for a run directory that names no robot config.
+DEFAULT_SOLE_EXTENTS = {"x": (-0.10, 0.10), "y": (-0.05, 0.05)}
+
+
+def run_robot_config(out):
+    """The robot config a run used: the `robot:` of the scenario run.json names (or a `--set
+    robot=...` of the run), resolved against the scenario's directory; None if not recorded."""
+    record = os.path.join(out, "run.json")
+    if not os.path.exists(record):
+        return None
+    with open(record) as f:
+        run = json.load(f)
+    scenario = run.get("scenario_file", "")
+    if not os.path.exists(scenario):
+        return None
+    robot = None
+    for s in run.get("sets", []):
+        key, _, value = s.partition("=")
+        if key.strip() == "robot":
+            robot = value.strip()
+    if robot is None:
+        m = re.search(r"^robot:\s*(\S+)", open(scenario).read(), re.M)
+        robot = m.group(1).strip("'\"") if m else None
+    if robot is None:
+        return None
+    path = os.path.normpath(os.path.join(os.path.dirname(scenario), robot))
+    return path if os.path.exists(path) else None
+
+
+def surface_vertices(robot_yaml, name):
+    """The polygon [(x, y), ...] of the robot config's contact surface `name` (its `surfaces:`
+    entry's `vertices:`, in the surface frame), or None."""
+    text = open(robot_yaml).read()
+    entry = re.search(r"^\s*-\s*name:\s*%s\b(.*?)(?=^\s*-\s*name:|^\S|\Z)" % re.escape(name), text,
+                      re.M | re.S)
+    if not entry:
+        return None
+    m = re.search(r"vertices:\s*\[(.*?)\]\s*$", entry.group(1), re.M | re.S)
+    if not m:
+        return None
+    numbers = [float(v) for v in re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?", m.group(1))]
+    return list(zip(numbers[0::2], numbers[1::2])) if len(numbers) >= 6 and len(numbers) % 2 == 0 else None
+
+
+def sole_extents(out, sole="left_sole"):
+    """{"x": (lo, hi), "y": (lo, hi)}: the sole polygon's extent in its frame, from the robot
+    config the run in `out` used (JVRC-1's soles are 0.20 x 0.08 m, TALOS's 0.20 x 0.10 m); TALOS's
+    when the run directory records none."""
+    robot = run_robot_config(out)
+    vertices = surface_vertices(robot, sole) if robot else None
+    if not vertices:
+        print("plot_run.py: %s: no robot config recorded, TALOS's soles drawn" % out, file=sys.stderr)
+        return DEFAULT_SOLE_EXTENTS
+    xs, ys = [v[0] for v in vertices], [v[1] for v in vertices]
+    return {"x": (min(xs), max(xs)), "y": (min(ys), max(ys))}
 
 
 def with_prefix(header, prefix):
@@ -153,13 +211,14 @@ def plot_zmp_com(header, c, out):
         return None
     t = c["time"]
     fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    extents = {sole: sole_extents(out, sole) for sole in ("left_sole", "right_sole")}
     for ax, axis in zip(axes, ("x", "y")):
-        for sole in ("left_sole", "right_sole"):  # support polygon edges (gray dotted)
+        for sole in ("left_sole", "right_sole"):  # support polygon edges (gray dotted), world axes
             key = "true_%s_%s" % (sole, axis)
             if key in c:
-                half = 0.10 if axis == "x" else 0.05
-                ax.plot(t, [v + half for v in c[key]], ":", color="0.6", linewidth=0.8)
-                ax.plot(t, [v - half for v in c[key]], ":", color="0.6", linewidth=0.8)
+                lo, hi = extents[sole][axis]
+                ax.plot(t, c[key] + hi, ":", color="0.6", linewidth=0.8)
+                ax.plot(t, c[key] + lo, ":", color="0.6", linewidth=0.8)
         ax.plot(t, c["zmp_des_" + axis], label="ZMP des", linewidth=1.2)
         ax.plot(t, c["zmp_ref_" + axis], label="ZMP ref", linewidth=1.0)
         ax.plot(t, c["zmp_qp_" + axis], label="ZMP cal (QP)", linewidth=0.8)
