@@ -1,18 +1,20 @@
 #!/usr/bin/env python3
-"""Why the entrance walk and JVRC-1's walks keep the plan-time centroidal reference (issue 10.5;
+"""The entrance walk and JVRC-1's flat walk under the four centroidal references (issue 10.5;
 docs/control.md, "The entrance walk under the re-plan", "JVRC-1's walk under the re-plan"). RUNS
 holds `mcid run` directories (K = controller.params.transitions.centroidal_replan):
-  entrance_plan_yawY     config/scenarios/entrance_walk.yaml --set initial_state.yaw_deg=Y --set K.enabled=false
-  entrance_replan_yawY   ... --set K.dcm_follows_clock=false (the pendulum alone)
+  entrance_follow_yawY   config/scenarios/entrance_walk.yaml --set initial_state.yaw_deg=Y (as shipped:
+                         the re-plan with the DCM following the clock)
+  entrance_plan_yawY     ... --set K.enabled=false (the plan-time reference)
+  entrance_replan_yawY   ... --set K.dcm_follows_clock=false (the re-plan, the pendulum alone)
   entrance_support_yawY  ... --set K.dcm_follows_clock=false --set K.support_bound=true
-  entrance_follow_yawY   ... as shipped (the DCM following the clock; optional)
-  jvrc1_plan, jvrc1_replan   config/scenarios/jvrc1/flat_walk.yaml on the ideal plant, with
-                         --set K.enabled=false and --set K.dcm_follows_clock=false
+  jvrc1_follow, jvrc1_plan, jvrc1_replan   config/scenarios/jvrc1/flat_walk.yaml on the ideal plant,
+                         as shipped (the DCM following the clock), --set K.enabled=false,
+                         --set K.dcm_follows_clock=false
 Panels: (a) entrance, yaw 0: how far the reference's DCM leads the plan's at the clock's time (x),
-the clock's holds shaded, the first post hit marked; (b) entrance, yaw 0: the left sole's lateral
-placement error (true − plan) around the post hits; (c) every yaw: the first left landing after the
-right post's hit, inward error, finished (o) or fell (x); (d) JVRC-1: the CoM estimate's error (y) with the
-clock's catch-ups marked by the landing sole's height.
+the shipped run's clock holds shaded, the first post hit marked; (b) entrance, yaw 0: the left sole's
+lateral placement error (true − plan) around the post hits; (c) every yaw: the first left landing after
+the right post's hit, inward error, finished (o) or fell (x); (d) JVRC-1: the CoM estimate's error (y)
+with the clock's catch-ups marked by the landing sole's height.
 Prints, per run: outcome, the first post hit, the right post's (time, plan phase), the landing's error, the time and depth of
 the reference's ZMP outside the loaded sole, the DCM lead, and the catch-ups.
 
@@ -29,9 +31,10 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_run import plt, read_log, run_log, write_figure  # noqa: E402
 
-MODES = [("plan", "plan-time reference", "C0"), ("replan", "re-plan, the pendulum alone", "C3"),
-         ("support", "re-plan, ZMP bounded by the support", "C2"),
-         ("follow", "re-plan, the DCM following the clock (shipped)", "C1")]
+MODES = [("follow", "re-plan, the DCM following the clock (shipped)", "C1"),
+         ("plan", "plan-time reference", "C0"), ("replan", "re-plan, the pendulum alone", "C3"),
+         ("support", "re-plan, the pendulum alone, ZMP bounded by the support", "C2")]
+ORDER = {m: i for i, (m, _, _) in enumerate(MODES)}
 
 
 def summary(run):
@@ -105,11 +108,12 @@ def main(argv):
             entrance[(m.group(1), float(m.group(2)))] = d
     fig, ax = plt.subplots(2, 2, figsize=(13, 8))
     results = {}
-    for key in sorted(entrance):
+    for key in sorted(entrance, key=lambda k: (ORDER.get(k[0], 9), k[1])):
         s = summary(entrance[key])
         _, c = read_log(run_log(entrance[key]))
         r = measures(s, c, 0.05)
         r["fell"] = s["fell"]
+        r["success"] = s["success"]
         results[key] = r
         print("entrance %-8s yaw %+.3f  %-20s first post hit %.2f s, right post %.2f s (phase %d), next left"
               " landing %+.1f cm, ZMP outside the loaded sole %.2f s (max %+.1f cm), DCM lead %.1f cm" %
@@ -121,7 +125,7 @@ def main(argv):
         if key[0] != "plan":
             ax[0, 0].plot(t, 100 * (c["dcm_des_x"] - c["dcm_plan_x"]), color=dict(
                 (m, col) for m, _, col in MODES)[key[0]], label=dict((m, lab) for m, lab, _ in MODES)[key[0]])
-        if key[0] == "replan":
+        if key[0] == "follow":
             for a, b in holds(c):
                 ax[0, 0].axvspan(a, b, color="0.8", lw=0)
         col = dict((m, col) for m, _, col in MODES)[key[0]]
@@ -131,7 +135,7 @@ def main(argv):
         if np.isfinite(r["first_hit"]):
             ax[0, 1].axvline(r["first_hit"], color=col, ls=":", lw=1)
             ax[0, 0].axvline(r["first_hit"], color=col, ls=":", lw=1)
-    ax[0, 0].set_title("(a) entrance, yaw 0: reference DCM − plan's DCM at τ, x\n(grey: the clock holds; "
+    ax[0, 0].set_title("(a) entrance, yaw 0: reference DCM − plan's DCM at τ, x\n(grey: the shipped run's clock holds; "
                        "dotted: first post hit)", fontsize=9)
     ax[0, 0].set_ylabel("ξ_d − ξ_plan(τ) (cm)")
     ax[0, 0].set_ylim(-5, 15)
@@ -139,26 +143,29 @@ def main(argv):
     ax[0, 1].set_title("(b) entrance, yaw 0: left sole, true − planned y\n(dotted: first post hit)", fontsize=9)
     ax[0, 1].set_ylabel("cm")
     ax[0, 1].legend(fontsize=7)
+    yaws = sorted(set(k[1] for k in results))
     for mode, label, col in MODES:
         keys = sorted(k for k in results if k[0] == mode)
         if not keys:
             continue
-        yaw = np.array([k[1] for k in keys])
         err = np.array([100 * results[k]["error"] for k in keys])
         fell = np.array([results[k]["fell"] for k in keys])
-        x = np.arange(len(yaw))
+        success = np.array([results[k]["success"] for k in keys])
+        x = np.array([yaws.index(k[1]) for k in keys])
         ax[1, 0].plot(x[~fell], err[~fell], "o", color=col, label="%s: %d of %d finish" % (
-            label, (~fell).sum(), len(fell)))
+            label, success.sum(), len(fell)))
         ax[1, 0].plot(x[fell], err[fell], "x", color=col, ms=8)
-        ax[1, 0].set_xticks(x)
-        ax[1, 0].set_xticklabels(["%g" % y for y in yaw], rotation=60, fontsize=7)
+    ax[1, 0].set_xticks(np.arange(len(yaws)))
+    ax[1, 0].set_xticklabels(["%g" % y for y in yaws], rotation=60, fontsize=7)
     ax[1, 0].set_title("(c) each initial yaw: the first left landing after the right post's hit,\ntrue − planned y "
                        "(o: finished, x: fell)", fontsize=9)
     ax[1, 0].set_xlabel("initial yaw (deg)")
     ax[1, 0].set_ylabel("cm")
-    ax[1, 0].legend(fontsize=7)
-    for name, label, col in [("jvrc1_plan", "JVRC-1, plan-time reference (shipped)", "C0"),
-                             ("jvrc1_replan", "JVRC-1, re-plan", "C3")]:
+    ax[1, 0].set_ylim(-5.6, 0.6)
+    ax[1, 0].legend(fontsize=7, loc="lower center", ncol=2)
+    for name, label, col in [("jvrc1_follow", "JVRC-1, re-plan, the DCM following the clock (shipped)", "C1"),
+                             ("jvrc1_plan", "JVRC-1, plan-time reference", "C0"),
+                             ("jvrc1_replan", "JVRC-1, re-plan, the pendulum alone", "C3")]:
         d = os.path.join(root, name)
         if not os.path.exists(os.path.join(d, "summary.json")):
             continue
@@ -181,7 +188,7 @@ def main(argv):
                        "touchdowns: the landing sole's height, the clock's rate)", fontsize=9)
     ax[1, 1].set_xlabel("t (s)")
     ax[1, 1].set_ylabel("cm")
-    ax[1, 1].legend(fontsize=7, loc="center right")
+    ax[1, 1].legend(fontsize=7, loc="upper left")
     return write_figure(fig, out)
 
 
