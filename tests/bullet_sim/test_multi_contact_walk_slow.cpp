@@ -652,17 +652,19 @@ TEST(MultiContactWalkSlow, JvrcWristsStickInTheHandsSwings) {
 // JVRC-1's rotor inertia and the prioritised solve (docs/control.md, "JVRC-1 on the 45° plates
 // (session 8)"), and since session 9 the base yaw from the gyro, the hands' normal force
 // admittance x10 in the plate's frame and the plan walking 5 cm lower (docs/control.md, "JVRC-1's
-// 45° walk: where the palms' creep comes from"). It meets the issue's five criteria and the
-// no-slip one: the plan finishes, the final CoM is 1.23 cm from the plan, each palm's measured
-// sigma_z is within 0.026 of the plan's in every quadruple hold, no measurement-check trip, the
-// joints stay <= 0.15 of their speed limits, no contact moves more than 7.0 mm within a support
-// episode (before session 9: the palms 14.8 / 11.7 mm, the left sole 10.4 mm), and no palm turns
-// about its plate normal by more than 0.1 rad (2.3-2.5 rad with the bounded_slack rows). Seeds 2-6
-// in the docs.
+// 45° walk: where the palms' creep comes from"), and since session 10 issue 10.5's centroidal
+// re-plan with the ZMP modification bounded at 0.20 m (docs/control.md, "JVRC-1's 45° walk under
+// the re-plan"). It meets the issue's five criteria and the no-slip one: the plan finishes, the
+// final CoM is 1.53 cm from the plan (plan-time reference: 1.23 cm), each palm's measured sigma_z
+// is within 0.030 of the plan's in every quadruple hold (0.026), no measurement-check trip, the
+// joints stay <= 0.15 of their speed limits, no contact moves more than 7.4 mm within a support
+// episode (7.0 mm; before session 9: the palms 14.8 / 11.7 mm, the left sole 10.4 mm), and no palm
+// turns about its plate normal by more than 0.1 rad (2.3-2.5 rad with the bounded_slack rows).
+// Seeds 2-6 in the docs.
 TEST(MultiContactWalkSlow, JvrcWalksOnThe45DegreePlates) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_s1");
   const WalkFigures f = expectTheWalkSucceeds(run, "jvrc1.yaml");
-  expectFiguresWithin(f, {0.017, 0.032, 0.2, 0.0085});  // 1.23 cm, 0.026, 0.15, 7.0 mm
+  expectFiguresWithin(f, {0.017, 0.032, 0.2, 0.0085});  // 1.53 cm, 0.030, 0.15, 7.4 mm
   if (run.exit_code != 0) return;
   const RunLog log = run.log();
   // The palms stay put about their normals: each palm's rotation about its own normal since t = 0
@@ -684,7 +686,7 @@ TEST(MultiContactWalkSlow, JvrcWalksOnThe45DegreePlates) {
   }
   EXPECT_LT(worst_turn, 0.12);  // 0.096 rad (2.3-2.5 rad with the bounded_slack rows)
   const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
-  EXPECT_LE(palmRatioRms(log, "left_palm"), 0.022);   // 0.019 (eq. 42: 0.026, below)
+  EXPECT_LE(palmRatioRms(log, "left_palm"), 0.023);   // 0.021 (eq. 42: 0.025, below)
   EXPECT_LE(palmRatioRms(log, "right_palm"), 0.017);  // 0.013 (eq. 42: 0.015)
   std::printf("palms turn <= %.3f rad, slips: ", worst_turn);
   for (const auto& [contact, slip] : m.slip) std::printf("%s %.4f ", contact.c_str(), slip);
@@ -693,10 +695,11 @@ TEST(MultiContactWalkSlow, JvrcWalksOnThe45DegreePlates) {
 
 // Issue 11.6's ablation on JVRC-1: the same walk with eq. 42's admittance instead of eq. 45's
 // null-space form (`null_space: false` on the feet and hands), seed 1, the robot config's sensing.
-// The paper found that it fails earlier and tracks the ratios worse. Measured: it does not fail
-// earlier (the plan finishes, final CoM 1.52 cm against 1.23 cm), and it tracks the palms' ratios
-// worse: the worst quadruple hold is 0.035 off sigma_z (eq. 45: 0.026), the left palm's RMS 0.026
-// against 0.019, the right's 0.015 against 0.013 (docs/figures/jvrc1_multi_contact_forces.png).
+// The paper found that it fails earlier and tracks the ratios worse. Measured (session 10, the
+// re-plan): it does not fail earlier (the plan finishes, final CoM 1.27 cm against 1.53 cm), and
+// it tracks the palms' ratios worse: the worst quadruple hold is 0.037 off sigma_z (eq. 45:
+// 0.030), the left palm's RMS 0.025 against 0.021, the right's 0.015 against 0.013
+// (docs/figures/jvrc1_multi_contact_forces.png).
 // Before session 9's changes against the creep (docs/control.md) eq. 42's worst hold was 0.052,
 // outside the issue's 0.05, against eq. 45's 0.038.
 TEST(MultiContactWalkSlow, JvrcWithEq42sAdmittanceThePalmsTrackTheirRatiosWorse) {
@@ -707,12 +710,12 @@ TEST(MultiContactWalkSlow, JvrcWithEq42sAdmittanceThePalmsTrackTheirRatiosWorse)
   ASSERT_EQ(run.exit_code, 0) << run.output;  // no fall, the plan finishes, final CoM <= 3 cm
   EXPECT_FALSE(run.summary["fell"].get<bool>());
   EXPECT_LE(run.metric("plan_time_left"), 0.05);
-  EXPECT_LE(run.metric("final_com_error_xy"), 0.02);  // 1.52 cm
+  EXPECT_LE(run.metric("final_com_error_xy"), 0.017);  // 1.27 cm
   const RunLog log = run.log();
   const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
-  EXPECT_GT(m.figures.worst_palm_error, 0.03);  // 0.035 (eq. 45: 0.026)
+  EXPECT_GT(m.figures.worst_palm_error, 0.032);  // 0.037 (eq. 45: 0.030)
   EXPECT_LT(m.figures.worst_palm_error, 0.045);
-  EXPECT_GE(palmRatioRms(log, "left_palm"), 0.023);  // 0.026 (eq. 45: 0.019)
+  EXPECT_GE(palmRatioRms(log, "left_palm"), 0.023);  // 0.025 (eq. 45: 0.021)
   std::printf("eq. 42: final CoM %.4f m, worst palm hold %.4f, palm RMS left %.4f right %.4f\n",
               run.metric("final_com_error_xy"), m.figures.worst_palm_error,
               palmRatioRms(log, "left_palm"), palmRatioRms(log, "right_palm"));
@@ -721,7 +724,7 @@ TEST(MultiContactWalkSlow, JvrcWithEq42sAdmittanceThePalmsTrackTheirRatiosWorse)
 // Issue 11.7 on JVRC-1: the 0.1 s waist pushes of the issue, 100 N either way sideways and 80 N
 // forward, at 15 s (the second cycle's LH move, one-hand support RF-LF-RH), with the robot
 // config's sensing, seed 1: each finishes with the issue's criteria and the tests' no-slip one
-// (the palms within 0.029 of sigma_z, no contact moving more than 7.8 mm in a support episode).
+// (the palms within 0.029 of sigma_z, no contact moving more than 7.4 mm in a support episode).
 // One test per push, so that ctest runs them in parallel.
 void expectJvrcSurvivesTheWaistPush(const std::string& force, double final_com_bound) {
   const ScenarioRun run = runScenario("jvrc1/multi_contact_walk.yaml", "jvrc1_multi_contact_push",
@@ -731,15 +734,15 @@ void expectJvrcSurvivesTheWaistPush(const std::string& force, double final_com_b
 }
 
 TEST(MultiContactWalkSlow, JvrcSurvivesA100NewtonPushToTheLeftMidWalk) {
-  expectJvrcSurvivesTheWaistPush("0,100,0", 0.015);  // final CoM 1.09 cm
+  expectJvrcSurvivesTheWaistPush("0,100,0", 0.015);  // final CoM 1.30 cm
 }
 
 TEST(MultiContactWalkSlow, JvrcSurvivesA100NewtonPushToTheRightMidWalk) {
-  expectJvrcSurvivesTheWaistPush("0,-100,0", 0.021);  // 1.63 cm
+  expectJvrcSurvivesTheWaistPush("0,-100,0", 0.019);  // 1.66 cm
 }
 
 TEST(MultiContactWalkSlow, JvrcSurvivesAn80NewtonForwardPushMidWalk) {
-  expectJvrcSurvivesTheWaistPush("80,0,0", 0.021);  // 1.70 cm
+  expectJvrcSurvivesTheWaistPush("80,0,0", 0.019);  // 1.63 cm
 }
 
 // JVRC-1's drives' reflected rotor inertia (the robot config's `armature:`, AIST's values; off by

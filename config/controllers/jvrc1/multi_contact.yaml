@@ -38,9 +38,11 @@ estimator: {alpha1: 10.0, alpha2: 25.0, gamma: 10.0, yaw: plan}  # tilt observer
 joint_limits: {position_margin: 0.02, position_horizon: 0.1, velocity_horizon: 0.02, velocity_fraction: 1.0}
 self_collision: {pairs: [], influence_distance: 0.08, safety_distance: 0.02, damping: 1.0, horizon: 0.02}
 qp: {solver: auto, regularization: 1.0e-6, release_regularization: 1.0e3, max_iterations: 1000, time_limit_us: 0, time_limit_fraction: 0, contact_consistency: tasks, contact_acceleration_bound: 0, contact_hold_tolerance: 1.0e-6, contact_hold_min_force: 0}  # budget: time_limit_us, or this fraction of the control period (0: none); contact_consistency (issue 11.3, docs/control.md): tasks (Table 2's only), bounded_slack (each support contact's acceleration within ±contact_acceleration_bound) or hierarchical (a prioritised solve: the supports' accelerations first, held within ±contact_hold_tolerance); contact_hold_min_force > 0: a sensed contact is held only above that normal force (N)
-# transitions.centroidal_replan (issue 10.5): off on JVRC-1, as in its bipedal preset (TALOS's
-# multi-contact preset re-plans; on JVRC-1's 45° walk the re-plan falls earlier, docs/control.md).
-transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: false, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0}}
+# transitions.centroidal_replan (issue 10.5): off in this preset, which the variants of JVRC-1's
+# 45° walk were measured with; the shipped walk (scenarios/jvrc1/multi_contact_walk.yaml) turns it
+# on in its scenario, the DCM following the clock, with the ZMP modification bounded at 0.20 m
+# (docs/control.md, "JVRC-1's 45° walk under the re-plan").
+transitions: {ramp_time: 0.05, contact_force_threshold: 50.0, hand_contact_force_threshold: 50.0, max_phase_shift: 0.2, catch_up_time: 0.1, descent_speed: 0.0, measured_zmp_min_weight_fraction: 0.1, centroidal_replan: {enabled: false, dcm_time_constant: 0.3, max_zmp_shift: 0.10, zmp_smoothing_time: 0.02, height_bandwidth: 30.0, support_bound: false, support_margin: 0.01, dcm_follows_clock: false}}
 safety: {decay_time: 0.2, joint_damping: 20.0}
 measurement_check: {position_margin: 0.2, velocity_factor: 3.0, max_force: 1.0e4, max_torque: 2.0e3, max_acceleration: 200.0, max_angular_velocity: 30.0, max_time_step: 0.05}
 torque_limit_fraction: 1.0

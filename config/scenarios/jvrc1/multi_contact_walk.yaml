@@ -42,6 +42,8 @@
 # (6) the plan walking with the CoM 5 cm lower (jvrc1_multi_contact_high_walk075.yaml, the
 #     plan's --walk-com-height 0.75): at the stance's height LF's 0.15 m outward step ends 2 cm
 #     above the floor (the leg at its reach), and its sole is ramped in while still descending.
+# Session 10: (7) issue 10.5's centroidal re-plan (the preset keeps the plan-time reference) with
+#     the ZMP modification bounded at 0.20 m (the preset: 0.10 m), below.
 # Outcome and its tests: docs/control.md and the README's JVRC-1 table
 # (MultiContactWalkSlow.JvrcWalksOnThe45DegreePlates and the tests next to it).
 name: jvrc1_multi_contact_walk
@@ -51,8 +53,15 @@ controller:
   type: wbc
   preset: multi_contact
   params:
-    # Issue 10.5's centroidal re-plan off, as in JVRC-1's presets and multi_contact_walk_high.yaml.
-    transitions: {centroidal_replan: {enabled: false}}
+    # Issue 10.5's centroidal re-plan, its DCM following the clock (the plan clock holds 1.8 s over
+    # the walk), with the DCM balance's ZMP modification bounded at 0.20 m, as in the entrance walk
+    # (jvrc1/entrance_walk.yaml: the soles sit 0.19 m apart). At the preset's 0.10 m seed 5 fell at
+    # 18.2 s with the modification at its bound through the quadruple support before (seeds 1-4 and
+    # 6 finished); at 0.20 m seeds 1-6 all meet the criteria (docs/control.md, "JVRC-1's 45° walk
+    # under the re-plan"). The variants of this walk keep the plan-time reference they were
+    # measured with.
+    transitions: {centroidal_replan: {enabled: true, dcm_follows_clock: true}}
+    dcm: {max_zmp_modification: 0.20}
     tasks:
       base: {orientation: start}
       chest: {orientation: start, frame: WAIST_R_S}   # JVRC-1's chest link
