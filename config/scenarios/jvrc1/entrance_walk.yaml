@@ -6,7 +6,7 @@
 # shoulders and an elbow hit the posts (the paper's Figures 5 and 6 a). Success: no fall, the
 # plan finishes, the final CoM within 5 cm of the plan, and the frame was hit.
 # Measured (realistic sensing): seed 1 finishes 0.70 cm from the plan, the shoulders and the right
-# elbow on the posts from 10.0 s; seeds 1-10: 8 finish, 2 and 7 fall at 11.7 and 12.7 s
+# elbow on the posts from 10.0 s; seeds 1-10: 8 finish, 2 and 7 fall at 11.7 and 13.1 s
 # (docs/your_robot.md, "The collision walks on JVRC-1").
 name: jvrc1_entrance_walk
 robot: ../../robots/jvrc1.yaml
