@@ -684,7 +684,7 @@ TEST(MultiContactWalkSlow, JvrcWalksOnThe45DegreePlates) {
       worst_turn = std::max(worst_turn, std::abs(std::atan2(r(1, 0), r(0, 0))));
     }
   }
-  EXPECT_LT(worst_turn, 0.12);  // 0.096 rad (2.3-2.5 rad with the bounded_slack rows)
+  EXPECT_LT(worst_turn, 0.12);  // 0.08 rad (plan-time: 0.096; 2.3-2.5 rad with bounded_slack)
   const WalkMeasures m = measureWalk(log, "jvrc1.yaml");
   EXPECT_LE(palmRatioRms(log, "left_palm"), 0.023);   // 0.021 (eq. 42: 0.025, below)
   EXPECT_LE(palmRatioRms(log, "right_palm"), 0.017);  // 0.013 (eq. 42: 0.015)
