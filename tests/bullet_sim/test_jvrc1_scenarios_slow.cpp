@@ -186,7 +186,7 @@ TEST(Jvrc1ScenariosSlow, EntranceWalkFinishesWhileTheShouldersMeetThePosts) {
       runScenario("jvrc1/entrance_walk.yaml", "jvrc1_entrance_walk", kRealisticSeedOne);
   expectWalkFinished(run, 0.008, "entrance");           // README: 0.70 cm (criterion 5 cm)
   EXPECT_LT(run.metric("max_yaw_deviation_deg"), 2.0);  // 1.3 deg
-  EXPECT_GE(run.metric("unexpected_contacts"), 4.0);    // 6 episodes on the posts, from 10.0 s
+  EXPECT_GE(run.metric("unexpected_contacts"), 5.0);    // 6 episodes on the posts, from 10.0 s
   bool shoulder = false;
   for (const auto& hit : run.summary["unexpected_contacts"])
     shoulder |= hit["link"].get<std::string>().find("SHOULDER") != std::string::npos;
